@@ -65,16 +65,17 @@ def fmu_paths(fmu_dir) -> dict[str, Path]:
 
 
 @pytest.fixture(scope="session")
-def open_fmu(tmp_path_factory):
-    """Extracts an FMU once per session (into a folder whose name has a space, so the
-    resource URI is percent-encoded) and returns it as an :class:`Fmu`."""
-    cache: dict[Path, Fmu] = {}
+def open_fmu(fmu_paths, tmp_path_factory):
+    """The FMU of a name in FMU_NAMES as an :class:`Fmu`, extracted once per session (into a
+    folder whose name has a space, so the resource URI is percent-encoded)."""
+    cache: dict[str, Fmu] = {}
 
-    def open_(path: Path) -> Fmu:
-        if path not in cache:
-            unzipped = tmp_path_factory.mktemp(f"{path.stem} unzipped")
-            extract(str(existing(path)), str(unzipped))
-            cache[path] = Fmu(path, unzipped)
-        return cache[path]
+    def open_(name: str) -> Fmu:
+        if name not in cache:
+            path = existing(fmu_paths[name])
+            unzipped = tmp_path_factory.mktemp(f"{name} unzipped")
+            extract(str(path), str(unzipped))
+            cache[name] = Fmu(path, unzipped)
+        return cache[name]
 
     return open_

@@ -1,12 +1,17 @@
 """Helpers shared by the Python tests: FMU names, an extracted FMU with its value references,
-and an fmpy FMU2Slave whose logger records every message."""
+an fmpy FMU2Slave whose logger records every message of its own instance, the assertion that
+a call is refused with a logged reason, and libcosimpy on a packaged system."""
 
 from __future__ import annotations
 
+import itertools
+import weakref
 from ctypes import byref
 from pathlib import Path
 
+import pytest
 from fmpy import calloc, free, read_model_description
+from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
@@ -15,11 +20,15 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
 )
 from fmpy.logging import addLoggerProxy
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimObserver import CosimObserver
 
 # Every FMU `tools build` writes (SPEC section 1).
 FMU_NAMES = ("airship", "sbs", "controller_vpa", "controller_frozen", "moc")
 
 FMI2_OK = 0
+FMI2_WARNING = 1
 FMI2_ERROR = 3
 
 
@@ -36,29 +45,47 @@ class Fmu:
         self.unzipped = unzipped
         self.model_description = read_model_description(str(path))
         self.vr = {v.name: v.valueReference for v in self.model_description.modelVariables}
+        self.kind = {v.name: v.type for v in self.model_description.modelVariables}
 
     def slave(self, instance_name: str = "instance") -> LoggedSlave:
         return LoggedSlave(self, instance_name)
 
 
-class LoggedSlave:
-    """fmpy's FMU2Slave, instantiated with a logger that records every message it receives.
+# fmpy's native logger proxy (it formats the printf-style message) hands the messages of every
+# instance to the Python logger of the latest addLoggerProxy call. So all instances share one
+# logger, which routes each message by the componentEnvironment the instance was given at
+# fmi2Instantiate, as python/airship_cosim's master does. The registry holds its instances
+# weakly: a message for an instance no test holds any more is dropped.
+_logs: weakref.WeakValueDictionary[int, LoggedSlave] = weakref.WeakValueDictionary()
+_environments = itertools.count(1)
 
-    fmpy's native logger proxy formats the printf-style message before it reaches Python.
-    ``messages`` holds ``(status, category, message)`` tuples; ``callbacks`` can be passed to
-    ``slave.instantiate`` again after ``slave.fmi2FreeInstance``.
+
+def _route_message(environment, _instance, status, category, message):
+    instance = _logs.get(environment)
+    if instance is not None:
+        instance.messages.append((status, category.decode(), message.decode()))
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_route_message)
+
+
+class LoggedSlave:
+    """fmpy's FMU2Slave, instantiated with a logger that records every message of this instance.
+
+    ``messages`` holds ``(status, category, message)`` tuples; ``callbacks`` (which carry the
+    instance's componentEnvironment) can be passed to ``slave.instantiate`` again after
+    ``slave.fmi2FreeInstance``.
     """
 
     def __init__(self, fmu: Fmu, instance_name: str):
         self.messages: list[tuple[int, str, str]] = []
+        environment = next(_environments)
+        _logs[environment] = self
 
-        def logger(_env, _instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        # Kept as attributes: ctypes callbacks must outlive the instances that call them.
-        self._logger = fmi2CallbackLoggerTYPE(logger)
+        # Kept as an attribute: the C callbacks must outlive the instances that use them.
         self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._logger
+        self.callbacks.logger = _LOGGER
+        self.callbacks.componentEnvironment = environment
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         addLoggerProxy(byref(self.callbacks))
@@ -72,16 +99,35 @@ class LoggedSlave:
         )
         self.slave.instantiate(callbacks=self.callbacks)
 
-    def errors(self) -> list[str]:
-        """The messages logged with status fmi2Error."""
-        return [message for status, _, message in self.messages if status == FMI2_ERROR]
+    def logged(self, status: int) -> list[str]:
+        """The messages logged with `status` (FMI2_WARNING, FMI2_ERROR, ...)."""
+        return [message for logged_status, _, message in self.messages if logged_status == status]
 
-    def initialize(self, start_values: dict[str, float] | None = None, start_time=0.0):
-        """setupExperiment and initialization mode, setting the given Real start values."""
+    def errors(self) -> list[str]:
+        return self.logged(FMI2_ERROR)
+
+    def warnings(self) -> list[str]:
+        return self.logged(FMI2_WARNING)
+
+    def set(self, values: dict[str, float | int | bool | str]) -> None:
+        """Sets each variable by name with the setter of its FMI type."""
+        s = self.slave
+        for name, value in values.items():
+            vr, kind = [self.fmu.vr[name]], self.fmu.kind[name]
+            if kind == "Real":
+                s.setReal(vr, [float(value)])
+            elif kind == "Integer":
+                s.setInteger(vr, [int(value)])
+            elif kind == "Boolean":
+                s.setBoolean(vr, [bool(value)])
+            else:
+                s.setString(vr, [str(value)])
+
+    def initialize(self, start_values: dict | None = None, start_time=0.0):
+        """setupExperiment and initialization mode, setting the given start values (any type)."""
         self.slave.setupExperiment(startTime=start_time)
         self.slave.enterInitializationMode()
-        for name, value in (start_values or {}).items():
-            self.slave.setReal([self.fmu.vr[name]], [value])
+        self.set(start_values or {})
         self.slave.exitInitializationMode()
 
     def get(self, *names: str) -> list[float]:
@@ -89,3 +135,34 @@ class LoggedSlave:
 
     def free(self):
         self.slave.freeInstance()
+
+
+def assert_refused(instance: LoggedSlave, call, *words: str) -> list[str]:
+    """`call` raises fmpy's FMICallException with fmi2Error and logs an error on `instance`
+    containing every one of `words`; returns the logged errors."""
+    instance.messages.clear()
+    with pytest.raises(FMICallException) as raised:
+        call()
+    assert raised.value.status == FMI2_ERROR
+    errors = instance.errors()
+    assert errors, "fmi2Error without a logged message"
+    for word in words:
+        assert any(word in message for message in errors), (word, errors)
+    return errors
+
+
+def libcosim_ssp(ssp: Path, names) -> tuple[CosimExecution, CosimObserver, dict[str, tuple[int, int]]]:
+    """libcosimpy on a packaged system (.ssp archive or folder; base step and step-size hints
+    from its OSP annotations) with a last-value observer, and the (slave index, value
+    reference) of each ``component.variable`` in `names`."""
+    log_output_level(CosimLogLevel.ERROR)
+    execution = CosimExecution.from_ssp_file(ssp_path=str(ssp))
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    index = {info.name.decode(): info.index for info in execution.slave_infos()}
+    refs = {}
+    for name in names:
+        component, variable = name.split(".", 1)
+        found = {v.name.decode(): v.reference for v in execution.slave_variables(index[component])}
+        refs[name] = (index[component], found[variable])
+    return execution, observer, refs

@@ -1,55 +1,25 @@
-"""Helpers of the plant, ballast-system and controller FMU tests (issues 3-5): typed reads and
-writes by name on a :class:`fmu_support.LoggedSlave`, the assertion that a call is refused
-with a logged reason, level crossings of a sampled signal, and a libcosimpy run of one FMU
-with prescribed start values, read at checkpoints.
-
-fmpy's native logger proxy keeps one logger per process: the one of the LoggedSlave created
-last. With several instances alive, every message lands in the newest one's ``messages``, so
-a test that checks an instance's log creates that instance last.
+"""Helpers of the plant, ballast-system and controller FMU tests (issues 3-5): typed reads by
+name on a :class:`fmu_support.LoggedSlave`, runs that read outputs after every step, level
+crossings of a sampled signal, and one FMU run with prescribed start values through libcosimpy
+and through fmpy, read at checkpoints and compared.
 """
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
-import pytest
-from fmpy.fmi1 import FMICallException
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from fmu_support import FMI2_ERROR, FMI2_OK, Fmu, LoggedSlave
+from fmu_support import FMI2_OK, Fmu, LoggedSlave
 
 G = 9.80665  # m/s^2 (SPEC section 4)
-RHO_WATER = 1025.0  # kg/m^3
-FMI2_WARNING = 1
-
-
-def set_values(instance: LoggedSlave, values: dict[str, float | int | bool | str]) -> None:
-    """Sets each variable by name with the setter of its FMI type."""
-    s, variables = instance.slave, instance.fmu.model_description.modelVariables
-    kinds = {v.name: v.type for v in variables}
-    for name, value in values.items():
-        vr = [instance.fmu.vr[name]]
-        kind = kinds[name]
-        if kind == "Real":
-            s.setReal(vr, [float(value)])
-        elif kind == "Integer":
-            s.setInteger(vr, [int(value)])
-        elif kind == "Boolean":
-            s.setBoolean(vr, [bool(value)])
-        else:
-            s.setString(vr, [str(value)])
 
 
 def initialized(fmu: Fmu, name: str, values: dict | None = None) -> LoggedSlave:
     """A new instance, set up at t = 0 with `values` (any type) set in initialization mode."""
     instance = fmu.slave(name)
-    instance.slave.setupExperiment(startTime=0.0)
-    instance.slave.enterInitializationMode()
-    set_values(instance, values or {})
-    instance.slave.exitInitializationMode()
+    instance.initialize(values)
     return instance
 
 
@@ -61,29 +31,21 @@ def get_boolean(instance: LoggedSlave, name: str) -> bool:
     return bool(instance.slave.getBoolean([instance.fmu.vr[name]])[0])
 
 
-def warnings(instance: LoggedSlave) -> list[str]:
-    """The messages logged with status fmi2Warning."""
-    return [message for status, _, message in instance.messages if status == FMI2_WARNING]
-
-
-def assert_refused(instance: LoggedSlave, call, *words: str) -> list[str]:
-    """`call` raises fmpy's FMICallException with fmi2Error and logs an error containing every
-    one of `words`; returns the logged errors."""
-    instance.messages.clear()
-    with pytest.raises(FMICallException) as raised:
-        call()
-    assert raised.value.status == FMI2_ERROR
-    errors = instance.errors()
-    assert errors, "fmi2Error without a logged message"
-    for word in words:
-        assert any(word in message for message in errors), (word, errors)
-    return errors
-
-
 def step(instance: LoggedSlave, time_s: float, step_s: float) -> None:
     """One fmi2DoStep that must return fmi2OK (fmpy's doStep lets fmi2Warning pass)."""
     s = instance.slave
     assert s.fmi2DoStep(s.component, time_s, step_s, 1) == FMI2_OK
+
+
+def run_steps(instance: LoggedSlave, step_s: float, start_s: float, seconds: float, *names: str) -> np.ndarray:
+    """Steps `seconds` at `step_s` from `start_s`; the Real outputs `names` at the end of every
+    step (rows)."""
+    n = round(seconds / step_s)
+    rows = np.empty((n, len(names)))
+    for k in range(n):
+        step(instance, start_s + k * step_s, step_s)
+        rows[k] = instance.get(*names)
+    return rows
 
 
 def upward_crossings(time_s: np.ndarray, signal: np.ndarray, level: float) -> np.ndarray:
@@ -117,8 +79,20 @@ def fmpy_reals(
     return np.array(rows)
 
 
+def libcosimpy_run_like_fmpy(
+    fmu: Fmu, step_s: float, checkpoints_s: list[float], outputs: list[str], start_values: dict
+) -> np.ndarray:
+    """The run of :func:`cosim_reals`, asserted bit-identical to the same run through fmpy
+    (:func:`fmpy_reals`); returns its rows."""
+    cosim = cosim_reals(fmu, step_s, checkpoints_s, outputs, start_values)
+    instance = initialized(fmu, "fmpy", start_values)
+    expected = fmpy_reals(instance, step_s, checkpoints_s, outputs)
+    instance.free()
+    np.testing.assert_array_equal(cosim, expected)
+    return cosim
+
+
 def cosim_reals(
-    path: Path,
     fmu: Fmu,
     step_s: float,
     checkpoints_s: list[float],
@@ -129,7 +103,7 @@ def cosim_reals(
     Boolean, by name) as initial values, and returns the Real `outputs` read at each
     checkpoint (rows) through a last-value observer."""
     execution = CosimExecution.from_step_size(step_size=round(step_s * 1e9))
-    slave = CosimLocalSlave(fmu_path=str(path), instance_name=path.stem)
+    slave = CosimLocalSlave(fmu_path=str(fmu.path), instance_name=fmu.path.stem)
     index = execution.add_local_slave(local_slave=slave)
     for name, value in (start_values or {}).items():
         vr = fmu.vr[name]

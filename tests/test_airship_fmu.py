@@ -16,14 +16,12 @@ import math
 import numpy as np
 import pytest
 
-from fmu_support import existing
+from fmu_support import assert_refused
 from plant_support import (
     G,
-    assert_refused,
-    cosim_reals,
-    fmpy_reals,
     initialized,
-    set_values,
+    libcosimpy_run_like_fmpy,
+    run_steps,
     step,
     upward_crossings,
 )
@@ -34,13 +32,8 @@ MIDDLE_TANK_Z_M = 0.4  # SPEC section 5: the middle tank at [0, 0, 0.4] m
 
 
 @pytest.fixture(scope="module")
-def airship_path(fmu_paths):
-    return existing(fmu_paths["airship"])
-
-
-@pytest.fixture(scope="module")
-def airship(open_fmu, airship_path):
-    return open_fmu(airship_path)
+def airship(open_fmu):
+    return open_fmu("airship")
 
 
 def middle_tank_ballast(mass_kg: float) -> dict[str, float]:
@@ -94,12 +87,8 @@ def vertical_added_mass_kg(instance) -> float:
 
 def run(instance, seconds: float, *names: str) -> tuple[np.ndarray, np.ndarray]:
     """Steps `seconds` at STEP_S from t = 0; returns the step end times and the outputs."""
-    n = round(seconds / STEP_S)
-    rows = np.empty((n, len(names)))
-    for k in range(n):
-        step(instance, k * STEP_S, STEP_S)
-        rows[k] = instance.get(*names)
-    return STEP_S * np.arange(1, n + 1), rows
+    rows = run_steps(instance, STEP_S, 0.0, seconds, *names)
+    return STEP_S * np.arange(1, len(rows) + 1), rows
 
 
 # --- buoyancy equilibrium and heave ---------------------------------------------------------
@@ -238,7 +227,7 @@ def refused_table(airship, path) -> list[str]:
     s = instance.slave
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    set_values(instance, {"aero_table_path": str(path)})
+    instance.set({"aero_table_path": str(path)})
     errors = assert_refused(instance, s.exitInitializationMode, "aero_table_path", str(path))
     instance.free()
     return errors
@@ -273,6 +262,7 @@ def test_a_non_finite_input_is_refused_and_changes_nothing(airship, name, value)
     clean = initialized(airship, "clean", {"initial_pitch": 0.05})
     probed = initialized(airship, "probed", {"initial_pitch": 0.05})
     assert_refused(probed, lambda: probed.slave.setReal([airship.vr[name]], [value]), f"'{name}'")
+    assert clean.messages == []
     _, expected = run(clean, 1.0, "altitude", "pitch", "q")
     _, got = run(probed, 1.0, "altitude", "pitch", "q")
     assert got.tobytes() == expected.tobytes()
@@ -295,17 +285,12 @@ def test_a_state_leaving_the_atmosphere_fails_the_step_naming_it(airship):
 # --- a second importer ----------------------------------------------------------------------
 
 
-def test_libcosimpy_steps_the_airship_like_fmpy(airship_path, airship):
+def test_libcosimpy_steps_the_airship_like_fmpy(airship):
     # 10 kg of water, the cargo released from the start: heavy at first, then climbing.
     start = {**middle_tank_ballast(10.0), "cargo_release": True}
     outputs = ["altitude", "vertical_speed", "total_mass", "cargo_mass", "cargo_connection_force"]
     checkpoints_s = [1.0, 10.0, 30.0]
-    cosim = cosim_reals(airship_path, airship, STEP_S, checkpoints_s, outputs, start)
-
-    instance = initialized(airship, "fmpy", start)
-    expected = fmpy_reals(instance, STEP_S, checkpoints_s, outputs)
-    instance.free()
-    np.testing.assert_array_equal(cosim, expected)
+    cosim = libcosimpy_run_like_fmpy(airship, STEP_S, checkpoints_s, outputs, start)
     # The run did something: 15 kg/s of cargo gone after 30 s, and the ship going up.
     assert cosim[-1, 3] == pytest.approx(CARGO_KG - 15.0 * 30.0, abs=1e-6)
     assert cosim[-1, 1] > 0.1

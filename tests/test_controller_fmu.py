@@ -13,17 +13,14 @@ import math
 import numpy as np
 import pytest
 
-from fmu_support import existing
+from fmu_support import assert_refused
 from plant_support import (
     G,
-    assert_refused,
-    cosim_reals,
-    fmpy_reals,
     get_boolean,
     get_integer,
     initialized,
+    libcosimpy_run_like_fmpy,
     step,
-    warnings,
 )
 
 SAMPLE_S = 0.02
@@ -44,18 +41,13 @@ HOVER = {"altitude": 3.0, "climb_rate": 0.0, "pitch": 0.0, "q": 0.0, "static_hea
 
 
 @pytest.fixture(scope="module")
-def vpa_path(fmu_paths):
-    return existing(fmu_paths["controller_vpa"])
+def vpa(open_fmu):
+    return open_fmu("controller_vpa")
 
 
 @pytest.fixture(scope="module")
-def vpa(open_fmu, vpa_path):
-    return open_fmu(vpa_path)
-
-
-@pytest.fixture(scope="module")
-def frozen(open_fmu, fmu_paths):
-    return open_fmu(existing(fmu_paths["controller_frozen"]))
+def frozen(open_fmu):
+    return open_fmu("controller_frozen")
 
 
 class Sampler:
@@ -209,7 +201,7 @@ def descent_inputs(k: int) -> dict[str, float]:
 )
 def test_a_tank_volume_outside_its_capacity_gives_the_safe_command_and_holds_the_state(vpa, name, bad):
     clean = Sampler(vpa, "clean")
-    faulty = Sampler(vpa, "faulty")  # created last: it receives the log (plant_support)
+    faulty = Sampler(vpa, "faulty")
     valid = [clean.sample(**descent_inputs(k)) for k in range(200)]
     for k in range(100):
         faulty.sample(**descent_inputs(k))
@@ -227,9 +219,9 @@ def test_a_tank_volume_outside_its_capacity_gives_the_safe_command_and_holds_the
     # The clean run did command something there: the safe command is a change.
     assert any(valid[100][n] > 0 for n in ("pump_speed_cmd", "valve_middle_cmd"))
     # One warning for the episode, naming the input.
-    (message,) = warnings(faulty.instance)
+    (message,) = faulty.instance.warnings()
     assert f"input '{name}'" in message and "safe command" in message, message
-    assert faulty.instance.errors() == []
+    assert faulty.instance.errors() == [] and clean.instance.messages == []
     # Control resumes where it stopped: integrators, filters and phase time were held.
     resumed = [faulty.sample(**descent_inputs(k)) for k in range(100, 200)]
     assert resumed == valid[100:]
@@ -247,11 +239,12 @@ def test_a_volume_within_the_tolerance_of_the_capacity_is_accepted(controller):
 )
 def test_a_non_finite_sensor_value_is_refused_and_the_previous_value_kept(vpa, name, value):
     clean = Sampler(vpa, "clean")
-    probed = Sampler(vpa, "probed")  # created last: it receives the log (plant_support)
+    probed = Sampler(vpa, "probed")
     for k in range(50):
         assert probed.sample(**descent_inputs(k)) == clean.sample(**descent_inputs(k))
     s = probed.instance.slave
     assert_refused(probed.instance, lambda: s.setReal([vpa.vr[name]], [value]), f"'{name}'", "not finite")
+    assert clean.instance.messages == []
     # The value set before stays in force: the runs go on identically.
     assert [probed.sample() for _ in range(50)] == [clean.sample() for _ in range(50)]
     clean.free()
@@ -342,17 +335,12 @@ def test_the_variants_differ_only_in_the_climb_when_the_inertia_varies(vpa, froz
 # --- a second importer ----------------------------------------------------------------------
 
 
-def test_libcosimpy_steps_the_controller_like_fmpy(vpa_path, vpa):
+def test_libcosimpy_steps_the_controller_like_fmpy(vpa):
     # Sinking towards the hover 25 kg light: the controller pumps water in.
     start = {"altitude": 20.0, "climb_rate": -0.5, "static_heaviness": -25.0, "volume_middle": 0.1}
     outputs = ["pump_speed_cmd", "fill_split", "phase_time", "ballast_flow_request", "valve_middle_cmd"]
     checkpoints_s = [0.1, 1.0, 5.0]
-    cosim = cosim_reals(vpa_path, vpa, SAMPLE_S, checkpoints_s, outputs, start)
-
-    instance = initialized(vpa, "fmpy", start)
-    expected = fmpy_reals(instance, SAMPLE_S, checkpoints_s, outputs)
-    instance.free()
-    np.testing.assert_array_equal(cosim, expected)
+    cosim = libcosimpy_run_like_fmpy(vpa, SAMPLE_S, checkpoints_s, outputs, start)
     assert np.all(cosim[:, 0] > 0) and np.all(cosim[:, 3] > 0)
     # Still descending after 250 samples; the phase time counts them (the first one included).
     assert cosim[-1, 2] == pytest.approx(250 * SAMPLE_S, abs=1e-9)

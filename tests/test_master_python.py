@@ -13,12 +13,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-from libcosimpy.CosimObserver import CosimObserver
 
 from airship_cosim import MasterError, SspError, simulate_ssp
-from fmu_support import existing
+from fmu_support import existing, libcosim_ssp
 
 ROOT = Path(__file__).resolve().parent.parent
 BASE_STEP = 0.005
@@ -178,19 +175,10 @@ def test_a_failing_fmu_stops_the_run_keeping_the_rows_until_then(make_ssp):
 def libcosim_run(ssp: Path, steps: int, names: list[str]) -> np.ndarray:
     """libcosimpy on the same .ssp (base step and hints from the OSP annotations), the
     last-value observer read after every base step."""
-    log_output_level(CosimLogLevel.ERROR)
-    execution = CosimExecution.from_ssp_file(ssp_path=str(ssp))
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer=observer)
-    index = {info.name.decode(): info.index for info in execution.slave_infos()}
-    refs = {}
-    for name in names:
-        component, variable = name.split(".", 1)
-        found = {v.name.decode(): v.reference for v in execution.slave_variables(index[component])}
-        refs[name] = (index[component], found[variable])
+    execution, observer, refs = libcosim_ssp(ssp, names)
     rows = []
     for _ in range(steps):
-        execution.step()
+        assert execution.step()
         rows.append([observer.last_real_values(i, [vr])[0] for i, vr in refs.values()])
     return np.array(rows)
 

@@ -22,7 +22,7 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-from fmu_support import FMI2_ERROR, FMU_NAMES, existing
+from fmu_support import FMI2_ERROR, FMU_NAMES, assert_refused, existing
 
 # The paper's reference case (SPEC section 8): peak valve reaction 4.507 kN, Q0 = 0.01 m3/s
 # closed along a half-cosine over t_v = 0.25 s.
@@ -33,13 +33,8 @@ STEP_S = 1e-3
 
 
 @pytest.fixture(scope="module")
-def moc_path(fmu_paths):
-    return existing(fmu_paths["moc"])
-
-
-@pytest.fixture(scope="module")
-def moc(open_fmu, moc_path):
-    return open_fmu(moc_path)
+def moc(open_fmu):
+    return open_fmu("moc")
 
 
 @pytest.fixture
@@ -66,9 +61,9 @@ def test_fmpy_validation_finds_no_problem(fmu_paths, name):
     assert validate_fmu(str(existing(fmu_paths[name]))) == []
 
 
-def test_fmpy_simulates_the_reference_closure_in_co_simulation(moc_path):
+def test_fmpy_simulates_the_reference_closure_in_co_simulation(moc):
     result = simulate_fmu(
-        str(moc_path),
+        str(moc.path),
         fmi_type="CoSimulation",
         stop_time=2.0,
         output_interval=STEP_S,
@@ -82,10 +77,10 @@ def test_fmpy_simulates_the_reference_closure_in_co_simulation(moc_path):
     assert force.max() == pytest.approx(PEAK_REACTION_N, abs=5.0)
 
 
-def test_libcosimpy_loads_and_steps_the_moc_fmu(moc_path, moc):
+def test_libcosimpy_loads_and_steps_the_moc_fmu(moc):
     execution = CosimExecution.from_step_size(step_size=int(STEP_S * 1e9))
     index = execution.add_local_slave(
-        local_slave=CosimLocalSlave(fmu_path=str(moc_path), instance_name="moc")
+        local_slave=CosimLocalSlave(fmu_path=str(moc.path), instance_name="moc")
     )
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer=observer)
@@ -106,25 +101,13 @@ def test_libcosimpy_loads_and_steps_the_moc_fmu(moc_path, moc):
 # --- robustness: every bad call is fmi2Error with a logged reason ---------------------------
 
 
-def refused(instance, call, *words: str) -> None:
-    """`call` raises fmpy's FMICallException with fmi2Error and logs an error naming `words`."""
-    instance.messages.clear()
-    with pytest.raises(FMICallException) as raised:
-        call()
-    assert raised.value.status == FMI2_ERROR
-    errors = instance.errors()
-    assert errors, "fmi2Error without a logged message"
-    for word in words:
-        assert any(word in message for message in errors), (word, errors)
-
-
 def test_wrong_call_order_is_refused(slave):
     s = slave.slave
-    refused(slave, lambda: s.doStep(0.0, STEP_S), "fmi2DoStep")
-    refused(slave, lambda: s.exitInitializationMode(), "fmi2ExitInitializationMode")
+    assert_refused(slave, lambda: s.doStep(0.0, STEP_S), "fmi2DoStep")
+    assert_refused(slave, lambda: s.exitInitializationMode(), "fmi2ExitInitializationMode")
     slave.initialize()
-    refused(slave, lambda: s.setupExperiment(startTime=0.0), "fmi2SetupExperiment")
-    refused(slave, lambda: s.enterInitializationMode(), "fmi2EnterInitializationMode")
+    assert_refused(slave, lambda: s.setupExperiment(startTime=0.0), "fmi2SetupExperiment")
+    assert_refused(slave, lambda: s.enterInitializationMode(), "fmi2EnterInitializationMode")
     # Still usable after the refusals.
     s.doStep(0.0, STEP_S)
 
@@ -133,29 +116,29 @@ def test_unknown_value_references_and_wrong_types_are_refused(slave, moc):
     s = slave.slave
     unknown = max(moc.vr.values()) + 1000
     slave.initialize()
-    refused(slave, lambda: s.getReal([unknown]), str(unknown))
-    refused(slave, lambda: s.setReal([unknown], [1.0]), str(unknown))
+    assert_refused(slave, lambda: s.getReal([unknown]), str(unknown))
+    assert_refused(slave, lambda: s.setReal([unknown], [1.0]), str(unknown))
     # cells is an Integer: reading it as Real is a wrong base type.
-    refused(slave, lambda: s.getReal([moc.vr["cells"]]), str(moc.vr["cells"]))
+    assert_refused(slave, lambda: s.getReal([moc.vr["cells"]]), str(moc.vr["cells"]))
 
 
 def test_nan_and_infinite_values_are_refused(slave, moc):
     s = slave.slave
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    refused(slave, lambda: s.setReal([moc.vr["pipe_length"]], [math.nan]), "pipe_length")
+    assert_refused(slave, lambda: s.setReal([moc.vr["pipe_length"]], [math.nan]), "pipe_length")
     s.exitInitializationMode()
-    refused(slave, lambda: s.setReal([moc.vr["valve_flow_in"]], [math.inf]), "valve_flow_in")
-    refused(slave, lambda: s.doStep(math.nan, STEP_S), "fmi2DoStep")
+    assert_refused(slave, lambda: s.setReal([moc.vr["valve_flow_in"]], [math.inf]), "valve_flow_in")
+    assert_refused(slave, lambda: s.doStep(math.nan, STEP_S), "fmi2DoStep")
 
 
 def test_negative_parameters_are_refused_when_set(slave, moc):
     s = slave.slave
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    refused(slave, lambda: s.setReal([moc.vr["pipe_length"]], [-50.0]), "pipe_length")
-    refused(slave, lambda: s.setReal([moc.vr["friction_factor"]], [-0.02]), "friction_factor")
-    refused(slave, lambda: s.setInteger([moc.vr["cells"]], [-100]), "cells")
+    assert_refused(slave, lambda: s.setReal([moc.vr["pipe_length"]], [-50.0]), "pipe_length")
+    assert_refused(slave, lambda: s.setReal([moc.vr["friction_factor"]], [-0.02]), "friction_factor")
+    assert_refused(slave, lambda: s.setInteger([moc.vr["cells"]], [-100]), "cells")
     # None of the refused values was applied: initialization succeeds with the defaults.
     s.exitInitializationMode()
     assert s.getInteger([moc.vr["cells"]]) == [100]
@@ -168,7 +151,7 @@ def test_out_of_range_parameters_are_refused_at_exit_initialization_mode(slave, 
     s.enterInitializationMode()
     # Within the declared min (0) but not physical: the model rejects it when initializing.
     s.setReal([moc.vr["closure_duration"]], [0.0])
-    refused(slave, lambda: s.exitInitializationMode(), "closure_duration")
+    assert_refused(slave, lambda: s.exitInitializationMode(), "closure_duration")
     # The importer can fix the parameter and initialize.
     s.setReal([moc.vr["closure_duration"]], [CLOSURE_DURATION_S])
     s.exitInitializationMode()
@@ -177,8 +160,8 @@ def test_out_of_range_parameters_are_refused_at_exit_initialization_mode(slave, 
 def test_zero_and_negative_steps_are_refused_and_tiny_steps_accepted(slave):
     s = slave.slave
     slave.initialize()
-    refused(slave, lambda: s.doStep(0.0, 0.0), "communicationStepSize")
-    refused(slave, lambda: s.doStep(0.0, -STEP_S), "communicationStepSize")
+    assert_refused(slave, lambda: s.doStep(0.0, 0.0), "communicationStepSize")
+    assert_refused(slave, lambda: s.doStep(0.0, -STEP_S), "communicationStepSize")
     # OMSimulator ends runs with steps of this size (SPEC section 3).
     s.doStep(0.0, 2e-14)
     s.doStep(2e-14, STEP_S)
@@ -186,18 +169,30 @@ def test_zero_and_negative_steps_are_refused_and_tiny_steps_accepted(slave):
 
 def test_setting_a_fixed_parameter_after_initialization_is_refused(slave, moc):
     slave.initialize()
-    refused(slave, lambda: slave.slave.setReal([moc.vr["pipe_length"]], [60.0]), "pipe_length")
+    assert_refused(slave, lambda: slave.slave.setReal([moc.vr["pipe_length"]], [60.0]), "pipe_length")
     assert slave.get("pipe_length") == [50.0]
 
 
 def test_null_pointers_are_refused(slave, moc):
     s = slave.slave
     slave.initialize()
-    refused(slave, lambda: s.fmi2GetReal(s.component, None, 1, None), "fmi2GetReal")
+    assert_refused(slave, lambda: s.fmi2GetReal(s.component, None, 1, None), "fmi2GetReal")
     # A null instance has no logger to report through: only the status can tell.
     with pytest.raises(FMICallException) as raised:
         s.fmi2DoStep(None, 0.0, STEP_S, 1)
     assert raised.value.status == FMI2_ERROR
+
+
+def test_with_two_live_instances_each_error_reaches_the_log_of_its_own_instance(moc):
+    # fmpy hands every instance's messages to the logger registered last (second's), so only
+    # the componentEnvironment the FMU passes back with each message tells them apart.
+    first, second = moc.slave("first"), moc.slave("second")
+    assert_refused(first, lambda: first.slave.doStep(0.0, STEP_S), "fmi2DoStep")
+    assert second.messages == []
+    assert_refused(second, second.slave.exitInitializationMode, "fmi2ExitInitializationMode")
+    assert not any("fmi2ExitInitializationMode" in message for message in first.errors())
+    first.free()
+    second.free()
 
 
 # --- FMU state -------------------------------------------------------------------------------

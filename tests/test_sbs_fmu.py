@@ -15,15 +15,12 @@ import math
 import numpy as np
 import pytest
 
-from fmu_support import existing
+from fmu_support import assert_refused
 from plant_support import (
     G,
-    assert_refused,
-    cosim_reals,
-    fmpy_reals,
     initialized,
-    step,
-    warnings,
+    libcosimpy_run_like_fmpy,
+    run_steps,
 )
 
 STEP_S = 0.01
@@ -46,13 +43,8 @@ MASS_RATES = (
 
 
 @pytest.fixture(scope="module")
-def sbs_path(fmu_paths):
-    return existing(fmu_paths["sbs"])
-
-
-@pytest.fixture(scope="module")
-def sbs(open_fmu, sbs_path):
-    return open_fmu(sbs_path)
+def sbs(open_fmu):
+    return open_fmu("sbs")
 
 
 class Hydraulics:
@@ -83,17 +75,7 @@ class Hydraulics:
 
 def run(instance, start_s: float, seconds: float, *names: str) -> np.ndarray:
     """Steps `seconds` at STEP_S from `start_s`; the outputs at the end of every step."""
-    n = round(seconds / STEP_S)
-    rows = np.empty((n, len(names)))
-    for k in range(n):
-        step(instance, start_s + k * STEP_S, STEP_S)
-        rows[k] = instance.get(*names)
-    return rows
-
-
-def set_commands(instance, **commands: float) -> None:
-    for name, value in commands.items():
-        instance.slave.setReal([instance.fmu.vr[name]], [value])
+    return run_steps(instance, STEP_S, start_s, seconds, *names)
 
 
 # --- the pump -------------------------------------------------------------------------------
@@ -111,7 +93,7 @@ def test_the_pump_at_the_speed_for_q_r_at_3_m_delivers_q_r_into_the_middle_tank(
     print(f"speed for Q_R at 3 m: {speed / law.n_rated:.4f} N_R")
     assert speed / law.n_rated == pytest.approx(0.33, abs=0.01)
 
-    set_commands(instance, pump_speed_cmd=speed)
+    instance.set({"pump_speed_cmd": speed})
     names = ("pump_speed", "static_head", "pump_flow", *FILLS, *DRAINS, "net_flow", "volume_middle")
     out = dict(zip(names, run(instance, 0.0, 5.0, *names).T))
     instance.free()
@@ -144,7 +126,7 @@ def test_the_pump_at_the_speed_for_q_r_at_3_m_delivers_q_r_into_the_middle_tank(
 def test_the_check_valve_and_the_rated_flow_cap(sbs, speed_fraction, altitude_m, expected):
     instance = initialized(sbs, "pump", {"altitude": altitude_m})
     law = Hydraulics(instance)
-    set_commands(instance, pump_speed_cmd=speed_fraction * law.n_rated)
+    instance.set({"pump_speed_cmd": speed_fraction * law.n_rated})
     out = run(instance, 0.0, 2.0, "pump_speed", "static_head", "pump_flow")
     (submerged,) = instance.slave.getBoolean([sbs.vr["suction_inlet_submerged"]])
     instance.free()
@@ -179,15 +161,14 @@ def test_the_ballast_mass_is_rho_times_the_integral_of_net_flow(sbs):
     chunks = []
     for k in range(60):
         filling = k < 15
-        set_commands(
-            instance,
+        instance.set(dict(
             pump_speed_cmd=n_rated if filling else rng.choice([0.0, rng.uniform(0.3, 1.0)]) * n_rated,
             valve_front_cmd=0.0 if filling else rng.choice([0.0, rng.uniform(0, 1)]),
             valve_middle_cmd=0.0 if filling else rng.choice([0.0, rng.uniform(0, 1)]),
             valve_rear_cmd=0.0 if filling else rng.choice([0.0, rng.uniform(0, 1)]),
             fill_split=rng.uniform(0, 1),
             altitude=rng.uniform(0.0, 40.0),
-        )
+        ))
         chunks.append(run(instance, 5.0 * k, 5.0, *names))
     instance.free()
     out = dict(zip(names, np.concatenate(chunks).T))
@@ -236,7 +217,7 @@ def test_a_full_tank_drains_at_the_orifice_law_in_the_torricelli_time(sbs):
     law = Hydraulics(instance)
     (valve_time_constant, gamma, level_0) = instance.get("valve_time_constant", "gamma", "level_rear")
     assert level_0 == pytest.approx(0.3 / law.a_w)
-    set_commands(instance, valve_rear_cmd=1.0)
+    instance.set({"valve_rear_cmd": 1.0})
     names = ("valve_rear", "level_rear", "volume_rear", "drain_flow_rear", "net_flow")
     out = dict(zip(names, run(instance, 0.0, 30.0, *names).T))
     instance.free()
@@ -278,8 +259,8 @@ def working(sbs, name: str):
     """Half-full side tanks, full middle tank, pump and valves half on: every command acts."""
     instance = initialized(sbs, name, HALF_FULL)
     (n_rated,) = instance.get("pump_rated_speed")
-    set_commands(instance, pump_speed_cmd=0.5 * n_rated, valve_front_cmd=0.5, valve_middle_cmd=0.5,
-                 valve_rear_cmd=0.5, fill_split=0.5)
+    instance.set(dict(pump_speed_cmd=0.5 * n_rated, valve_front_cmd=0.5, valve_middle_cmd=0.5,
+                      valve_rear_cmd=0.5, fill_split=0.5))
     run(instance, 0.0, 1.0)
     instance.messages.clear()
     return instance
@@ -302,11 +283,11 @@ def shown(value: float) -> str:
 )
 def test_an_out_of_range_command_is_clamped_with_one_warning_per_episode(sbs, name, bad, applied):
     reference = working(sbs, "reference")
-    clamped = working(sbs, "clamped")  # created last: it receives the log (plant_support)
+    clamped = working(sbs, "clamped")
     if applied == "rated":
         (applied,) = reference.get("pump_rated_speed")
-    set_commands(clamped, **{name: bad})
-    set_commands(reference, **{name: applied})
+    clamped.set({name: bad})
+    reference.set({name: applied})
     # Every step returns fmi2OK (checked by run); the outputs are those of the clamped value.
     got, expected = run(clamped, 1.0, 2.0, *OBSERVED), run(reference, 1.0, 2.0, *OBSERVED)
     assert got.tobytes() == expected.tobytes()
@@ -319,17 +300,17 @@ def test_an_out_of_range_command_is_clamped_with_one_warning_per_episode(sbs, na
         actuator = name.removesuffix("_cmd")
         assert final[actuator] == pytest.approx(applied, abs=1e-4 * max(applied, 1.0))
     # One warning for the 200 steps, naming the input and the value applied instead.
-    (message,) = warnings(clamped)
+    (message,) = clamped.warnings()
     assert message.startswith(f"input '{name}' = {shown(bad)} is outside [0, ")
     assert message.endswith(f"]: clamped to {shown(applied)}")
-    assert clamped.errors() == []
+    assert clamped.errors() == [] and reference.messages == []
     assert clamped.slave.getInteger([sbs.vr["command_corrections"]]) == [1]
     # A valid value ends the episode; the next bad one is reported again.
-    set_commands(clamped, **{name: applied})
+    clamped.set({name: applied})
     run(clamped, 3.0, 0.1)
-    set_commands(clamped, **{name: bad})
+    clamped.set({name: bad})
     run(clamped, 3.1, 0.1)
-    assert len(warnings(clamped)) == 2
+    assert len(clamped.warnings()) == 2
     assert clamped.slave.getInteger([sbs.vr["command_corrections"]]) == [2]
     clamped.free()
     reference.free()
@@ -339,8 +320,9 @@ def test_an_out_of_range_command_is_clamped_with_one_warning_per_episode(sbs, na
                                          ("fill_split", -math.inf)])
 def test_a_non_finite_command_is_refused_and_the_previous_command_held(sbs, name, value):
     reference = working(sbs, "reference")
-    probed = working(sbs, "probed")  # created last: it receives the log (plant_support)
-    assert_refused(probed, lambda: set_commands(probed, **{name: value}), f"'{name}'", "not finite")
+    probed = working(sbs, "probed")
+    assert_refused(probed, lambda: probed.set({name: value}), f"'{name}'", "not finite")
+    assert reference.messages == []
     assert probed.get(name) == reference.get(name)
     got, expected = run(probed, 1.0, 1.0, *OBSERVED), run(reference, 1.0, 1.0, *OBSERVED)
     assert got.tobytes() == expected.tobytes()
@@ -351,18 +333,13 @@ def test_a_non_finite_command_is_refused_and_the_previous_command_held(sbs, name
 # --- a second importer ----------------------------------------------------------------------
 
 
-def test_libcosimpy_steps_the_sbs_like_fmpy(sbs_path, sbs):
+def test_libcosimpy_steps_the_sbs_like_fmpy(sbs):
     n_rated = 151.84364492350667  # the start value of pump_rated_speed (1450 rpm)
     start = {**HALF_FULL, "pump_speed_cmd": 0.4 * n_rated, "valve_rear_cmd": 0.7, "fill_split": 0.2}
     outputs = [*VOLUMES, "pump_flow", "drain_flow_rear", "ballast_mass", "ballast_inertia_yy", "force_z",
-               "moment_y"]
+               "moment_y", "pump_rated_speed"]
     checkpoints_s = [0.5, 5.0, 20.0]
-    cosim = cosim_reals(sbs_path, sbs, STEP_S, checkpoints_s, outputs, start)
-
-    instance = initialized(sbs, "fmpy", start)
-    assert instance.get("pump_rated_speed") == [n_rated]
-    expected = fmpy_reals(instance, STEP_S, checkpoints_s, outputs)
-    instance.free()
-    np.testing.assert_array_equal(cosim, expected)
+    cosim = libcosimpy_run_like_fmpy(sbs, STEP_S, checkpoints_s, outputs, start)
+    assert np.all(cosim[:, -1] == n_rated)  # both importers ran with the speed assumed here
     # The run did something: the pump filled the side tanks, the rear drain emptied its tank.
     assert cosim[-1, 0] > 0.15 and cosim[1, 3] > 0 and cosim[1, 4] > 0

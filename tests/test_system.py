@@ -21,12 +21,9 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-from libcosimpy.CosimObserver import CosimObserver
 
 from airship_cosim import MasterError, simulate_ssp
-from fmu_support import existing
+from fmu_support import existing, libcosim_ssp
 
 ROOT = Path(__file__).resolve().parent.parent
 MINIMAL_SOURCE = Path(__file__).resolve().parent / "minimal_controller"
@@ -117,17 +114,10 @@ def libcosim_run(ssp_path: Path, stop_s: float, every_s: float) -> dict[str, np.
     """libcosimpy on the .ssp archive itself (from_ssp_file also takes the unpacked folder or its
     SystemStructure.ssd): base step and the controller's 0.02 s from the OSP annotations,
     the last-value observer read every `every_s`."""
-    log_output_level(CosimLogLevel.ERROR)
-    execution = CosimExecution.from_ssp_file(ssp_path=str(ssp_path))
-    observer = CosimObserver.create_last_value()
-    execution.add_observer(observer=observer)
-    index = {info.name.decode(): info.index for info in execution.slave_infos()}
-    readers = {}
-    for name, kind in LIBCOSIM_COLUMNS.items():
-        component, variable = name.split(".", 1)
-        refs = {v.name.decode(): v.reference for v in execution.slave_variables(index[component])}
-        read = getattr(observer, f"last_{kind}_values")
-        readers[name] = (read, index[component], refs[variable])
+    execution, observer, refs = libcosim_ssp(ssp_path, LIBCOSIM_COLUMNS)
+    readers = {
+        name: (getattr(observer, f"last_{kind}_values"), *refs[name]) for name, kind in LIBCOSIM_COLUMNS.items()
+    }
     base_steps = round(every_s / 0.01)
     rows = {name: [] for name in LIBCOSIM_COLUMNS}
     for _ in range(round(stop_s / every_s)):
