@@ -27,9 +27,24 @@ pub const PAPER_CASE: ReferenceCase = ReferenceCase {
     reference_cells: 100,
 };
 
+/// Which valve channel of the moc FMU a record takes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum ValveChannel {
+    /// `valve_flow`, differentiated by central differences as the paper does with a record.
+    #[default]
+    Flow,
+    /// `valve_flow_rate`, the FMU's analytic dQ/dt of the built-in closure.
+    Rate,
+}
+
 /// One MOC run through the FMU, sampled at every internal step: the communication step is
 /// the CFL-one step dt = L/(N a), and each sample is stamped with the FMU's `grid_time`.
-pub fn record_through_fmi(fmu: &Fmu, case: &ReferenceCase, cells: usize) -> Result<Record> {
+pub fn record_through_fmi(
+    fmu: &Fmu,
+    case: &ReferenceCase,
+    cells: usize,
+    channel: ValveChannel,
+) -> Result<Record> {
     let md = fmu.model_description();
     let vr = |name: &str, base| md.value_reference(name, base);
     let (length, speed, density, duration) = (
@@ -41,7 +56,10 @@ pub fn record_through_fmi(fmu: &Fmu, case: &ReferenceCase, cells: usize) -> Resu
     let outputs = [
         vr("grid_time", BaseType::Real)?,
         vr("reaction_force", BaseType::Real)?,
-        vr("valve_flow", BaseType::Real)?,
+        match channel {
+            ValveChannel::Flow => vr("valve_flow", BaseType::Real)?,
+            ValveChannel::Rate => vr("valve_flow_rate", BaseType::Real)?,
+        },
     ];
     let cells_vr = vr("cells", BaseType::Integer)?;
 
@@ -57,33 +75,46 @@ pub fn record_through_fmi(fmu: &Fmu, case: &ReferenceCase, cells: usize) -> Resu
 
     let dt = case.pipe_length_m / cells as f64 / case.wave_speed_m_s;
     let steps = (case.record_s / dt).round() as usize;
-    let mut record = Record {
-        time_s: Vec::with_capacity(steps + 1),
-        reaction_force_n: Vec::with_capacity(steps + 1),
-        valve: ValveSignal::Flow(Vec::with_capacity(steps + 1)),
-    };
+    let mut time_s = Vec::with_capacity(steps + 1);
+    let mut reaction_force_n = Vec::with_capacity(steps + 1);
+    let mut valve = Vec::with_capacity(steps + 1);
     let mut sample = [0.0; 3];
     for k in 0..=steps {
         if k > 0 {
             slave.do_step((k - 1) as f64 * dt, dt)?;
         }
         slave.get_real(&outputs, &mut sample)?;
-        record.time_s.push(sample[0]);
-        record.reaction_force_n.push(sample[1]);
-        if let ValveSignal::Flow(q) = &mut record.valve {
-            q.push(sample[2]);
-        }
+        time_s.push(sample[0]);
+        reaction_force_n.push(sample[1]);
+        valve.push(sample[2]);
     }
     slave.terminate()?;
-    Ok(record)
+    let valve = match channel {
+        ValveChannel::Flow => ValveSignal::Flow(valve),
+        ValveChannel::Rate => ValveSignal::Rate(valve),
+    };
+    Ok(Record {
+        time_s,
+        reaction_force_n,
+        valve,
+    })
 }
 
 /// Run the refinement through the FMU at `fmu_path` and write everything into `out`.
 pub fn run(fmu_path: &Path, out: &Path) -> Result<(Vec<RefinementRun>, Vec<PathBuf>)> {
+    run_on(fmu_path, out, ValveChannel::Flow)
+}
+
+/// [`run`] with the valve `channel` chosen.
+pub fn run_on(
+    fmu_path: &Path,
+    out: &Path,
+    channel: ValveChannel,
+) -> Result<(Vec<RefinementRun>, Vec<PathBuf>)> {
     let fmu = Fmu::open(fmu_path).with_context(|| format!("opening {}", fmu_path.display()))?;
     let case = PAPER_CASE;
     let closure = Interval { start_s: 0.0, end_s: case.closure_duration_s };
-    let runs = leff::refine(&REFINEMENT_CELLS, |cells| record_through_fmi(&fmu, &case, cells), closure, case.density_kg_m3)?;
+    let runs = leff::refine(&REFINEMENT_CELLS, |cells| record_through_fmi(&fmu, &case, cells, channel), closure, case.density_kg_m3)?;
     let paths = leff::write_outputs(out, &runs, case.reference_cells)?;
     Ok((runs, paths))
 }
@@ -132,5 +163,19 @@ mod tests {
             assert!(std::fs::metadata(&p).unwrap().len() > 0, "{}", p.display());
         }
         std::fs::remove_dir_all(out).unwrap();
+    }
+
+    /// The FMU's analytic dQ/dt and the differentiated flow record give the same fit.
+    #[test]
+    fn rate_and_flow_channels_agree() {
+        let fmu = Fmu::open(&crate::test_fmus::path("moc")).unwrap();
+        let closure = Interval { start_s: 0.0, end_s: PAPER_CASE.closure_duration_s };
+        let [flow, rate] = [ValveChannel::Flow, ValveChannel::Rate].map(|channel| {
+            let record = record_through_fmi(&fmu, &PAPER_CASE, 100, channel).unwrap();
+            leff::fit(&record, closure, PAPER_CASE.density_kg_m3).unwrap()
+        });
+        assert!((rate.leff_m - flow.leff_m).abs() <= 0.005, "L_eff {} vs {}", rate.leff_m, flow.leff_m);
+        assert!((rate.leff_m - 55.240).abs() <= 0.01, "L_eff from the rate {}", rate.leff_m);
+        assert!((rate.peak_moc_n - flow.peak_moc_n).abs() < 1e-9, "same MOC run");
     }
 }

@@ -125,6 +125,9 @@ enum Command {
         /// Output folder for leff.json, the CSV tables and the figures.
         #[arg(long, default_value = "out/fit-leff")]
         out: PathBuf,
+        /// The valve channel fitted against: the flow (differentiated) or the FMU's dQ/dt.
+        #[arg(long, value_enum, default_value_t = fit_leff::ValveChannel::Flow)]
+        valve_signal: fit_leff::ValveChannel,
     },
     /// Measure the co-simulation against the monolithic baseline, fmpy, libcosim, core scaling and memory.
     Bench(bench::BenchArgs),
@@ -209,8 +212,8 @@ fn main() -> Result<()> {
             }
         }
         Command::Linearize { fmu, out } => print!("{}", linearize::run(&fmu, &out)?),
-        Command::FitLeff { fmu, out } => {
-            let (runs, paths) = fit_leff::run(&fmu, &out)?;
+        Command::FitLeff { fmu, out, valve_signal } => {
+            let (runs, paths) = fit_leff::run_on(&fmu, &out, valve_signal)?;
             print!("{}", fit_leff::summary(&runs));
             for p in paths {
                 println!("wrote {}", p.display());

@@ -96,6 +96,7 @@ impl LogSink {
     }
 
     /// The most recent messages, oldest first.
+    #[cfg(test)]
     pub fn recent(&self) -> Vec<LogMessage> {
         self.since(Mark(0))
     }

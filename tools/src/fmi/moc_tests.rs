@@ -8,6 +8,7 @@ use std::sync::OnceLock;
 use fmu_moc::{MocParams, MocPipe, ValveFlow};
 
 use super::*;
+use super::error::Status;
 
 const NO_LOG: Logging = Logging {
     logging_on: false,

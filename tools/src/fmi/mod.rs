@@ -25,9 +25,8 @@ mod logger;
 mod model_description;
 mod slave;
 
-pub use error::{FmiError, Result, Status};
+pub use error::FmiError;
 pub use fmu::Fmu;
-pub use logger::LogMessage;
 pub(crate) use model_description::line_of;
 pub use model_description::{
     BaseType, Causality, ModelDescription, ScalarVariable, Start, Variability,

@@ -7,7 +7,7 @@
 //! do not allocate per call (Boolean conversion reuses one buffer); strings are the exception.
 //! The call order itself is the FMU's to check.
 
-use std::ffi::{c_void, CStr, CString};
+use std::ffi::{c_void, CString};
 use std::sync::Arc;
 
 use fmi2_export::abi::{
@@ -18,8 +18,7 @@ use fmi2_export::abi::{
 use super::error::{FmiError, Result, Status};
 use super::fmu::FmuShared;
 use super::functions::Fmi2Functions;
-use super::logger::{tools_fmi2_logger, LogMessage, LogSink, Mark};
-use super::model_description::ModelDescription;
+use super::logger::{tools_fmi2_logger, LogSink, Mark};
 
 extern "C" {
     // The C library's allocator, handed to the FMU as allocateMemory / freeMemory.
@@ -117,19 +116,6 @@ impl Slave {
             _instance_name_c: instance_name_c,
             fmu,
         })
-    }
-
-    pub fn instance_name(&self) -> &str {
-        &self.instance_name
-    }
-
-    pub fn model_description(&self) -> &ModelDescription {
-        &self.fmu.model_description
-    }
-
-    /// The most recent messages the FMU logged for this instance, oldest first.
-    pub fn messages(&self) -> Vec<LogMessage> {
-        self.log.recent()
     }
 
     /// Runs one FMI call and turns its status into a result.
@@ -275,27 +261,6 @@ impl Slave {
         });
         self.booleans = raw;
         result
-    }
-
-    pub fn get_string(&mut self, vrs: &[u32]) -> Result<Vec<String>> {
-        let mut raw: Vec<fmi2String> = vec![std::ptr::null(); vrs.len()];
-        self.call("fmi2GetString", |f, c| unsafe {
-            (f.get_string)(c, vrs.as_ptr(), vrs.len(), raw.as_mut_ptr())
-        })?;
-        // The FMU's strings are only valid until its next call: copy them now.
-        Ok(raw
-            .into_iter()
-            .map(|text| {
-                if text.is_null() {
-                    String::new()
-                } else {
-                    // SAFETY: non-null strings returned by fmi2GetString are NUL-terminated.
-                    unsafe { CStr::from_ptr(text) }
-                        .to_string_lossy()
-                        .into_owned()
-                }
-            })
-            .collect())
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Result<()> {

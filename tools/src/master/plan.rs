@@ -4,6 +4,7 @@
 //! lookup, string handling or allocation.
 
 use std::collections::HashMap;
+use std::ops::Range;
 
 use crate::fmi::{BaseType, ModelDescription};
 use crate::ssp::{
@@ -84,6 +85,15 @@ pub struct References {
 }
 
 impl References {
+    /// Every slot.
+    pub fn all_slots(&self) -> SlotRanges {
+        SlotRanges {
+            real: 0..self.real.len(),
+            integer: 0..self.integer.len(),
+            boolean: 0..self.boolean.len(),
+        }
+    }
+
     /// The slot of `vr`, added if new.
     fn slot(&mut self, kind: Kind, vr: u32) -> usize {
         let list = match kind {
@@ -98,13 +108,24 @@ impl References {
     }
 }
 
+/// A range of slots of each kind.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SlotRanges {
+    pub real: Range<usize>,
+    pub integer: Range<usize>,
+    pub boolean: Range<usize>,
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct ComponentPlan {
     pub name: String,
     /// Steps every `multiplier` base steps, by `multiplier` base steps.
     pub multiplier: u64,
-    /// Read after each of its steps (connected and recorded variables).
+    /// The connected outputs (slots first), then those only recorded.
     pub outputs: References,
+    /// The slots of `outputs` that feed connections: read after each of its steps (all of
+    /// them when a row is due before its next step).
+    pub connected_outputs: SlotRanges,
     /// Connected inputs, set before a step when a transfer changed them.
     pub inputs: References,
     /// .ssv bindings, then overrides, set in this order before initialization.
@@ -240,6 +261,7 @@ impl Plan {
                 name: component.name.clone(),
                 multiplier,
                 outputs: References::default(),
+                connected_outputs: SlotRanges::default(),
                 inputs: References::default(),
                 assignments: binding_assignments(component, model)?,
             });
@@ -284,6 +306,10 @@ impl Plan {
                     .slot(kind, connection.end_vr),
                 period: m_from / gcd(m_from, m_to) * m_to,
             });
+        }
+
+        for component in &mut components {
+            component.connected_outputs = component.outputs.all_slots();
         }
 
         let recorded: Vec<(usize, String)> = match &options.outputs {

@@ -2,7 +2,7 @@
 //! the module documentation of [`super`] and in docs/master.md.
 
 use super::error::MasterError;
-use super::plan::{Kind, Plan, References};
+use super::plan::{Kind, Plan, References, SlotRanges};
 use super::record::Recorder;
 use super::slave::CosimSlave;
 use crate::ssp::ParameterValue;
@@ -46,6 +46,7 @@ struct State<'p, S> {
 /// period and the recording interval, instead of one integer division per component and
 /// per connection at every step (61 of them on the mission system).
 struct Cadences {
+    count: u64,
     periods: Vec<u64>,
     /// `count` is a multiple of `periods[i]`.
     due: Vec<bool>,
@@ -69,6 +70,7 @@ impl Cadences {
         let transfer = plan.transfers.iter().map(|t| index(t.period)).collect();
         let record = index(plan.record_every);
         Cadences {
+            count: 0,
             due: vec![false; periods.len()],
             periods,
             component,
@@ -79,6 +81,7 @@ impl Cadences {
 
     /// Moves the tests to `count`.
     fn at(&mut self, count: u64) {
+        self.count = count;
         for (due, &period) in self.due.iter_mut().zip(&self.periods) {
             *due = count.is_multiple_of(period);
         }
@@ -95,6 +98,11 @@ impl Cadences {
     fn record(&self) -> bool {
         self.due[self.record]
     }
+
+    /// A row is due at one of the `steps` counts from this one.
+    fn records_within(&self, steps: u64) -> bool {
+        self.count.next_multiple_of(self.periods[self.record]) < self.count + steps
+    }
 }
 
 /// A failed slave call becomes an error naming the component and the time.
@@ -110,21 +118,36 @@ fn failed<E: std::error::Error + Send + Sync + 'static>(
 }
 
 impl<S: CosimSlave> State<'_, S> {
-    fn read_outputs(&mut self, references: &References, time: f64) -> Result<(), MasterError> {
+    /// Reads the output `slots` of `references`.
+    fn read_outputs(
+        &mut self,
+        references: &References,
+        slots: &SlotRanges,
+        time: f64,
+    ) -> Result<(), MasterError> {
         let on_error = || failed(self.name, time);
-        if !references.real.is_empty() {
+        if !slots.real.is_empty() {
             self.slave
-                .get_real(&references.real, &mut self.outputs.real)
+                .get_real(
+                    &references.real[slots.real.clone()],
+                    &mut self.outputs.real[slots.real.clone()],
+                )
                 .map_err(on_error())?;
         }
-        if !references.integer.is_empty() {
+        if !slots.integer.is_empty() {
             self.slave
-                .get_integer(&references.integer, &mut self.outputs.integer)
+                .get_integer(
+                    &references.integer[slots.integer.clone()],
+                    &mut self.outputs.integer[slots.integer.clone()],
+                )
                 .map_err(on_error())?;
         }
-        if !references.boolean.is_empty() {
+        if !slots.boolean.is_empty() {
             self.slave
-                .get_boolean(&references.boolean, &mut self.outputs.boolean)
+                .get_boolean(
+                    &references.boolean[slots.boolean.clone()],
+                    &mut self.outputs.boolean[slots.boolean.clone()],
+                )
                 .map_err(on_error())?;
         }
         Ok(())
@@ -273,7 +296,9 @@ pub fn run<S: CosimSlave>(
 }
 
 /// At the base-step count of `cadences`: reads the outputs of every component whose step
-/// ends here, then performs the transfers due here (libcosim's `calculate_and_transfer`).
+/// ends here (only the connected ones unless a row is due before its next step, since the
+/// recorded-only ones are read for rows alone), then performs the transfers due here
+/// (libcosim's `calculate_and_transfer`).
 fn exchange<S: CosimSlave>(
     plan: &Plan,
     states: &mut [State<S>],
@@ -282,7 +307,11 @@ fn exchange<S: CosimSlave>(
 ) -> Result<(), MasterError> {
     for (index, (component, state)) in plan.components.iter().zip(states.iter_mut()).enumerate() {
         if cadences.component(index) {
-            state.read_outputs(&component.outputs, time)?;
+            if cadences.records_within(component.multiplier) {
+                state.read_outputs(&component.outputs, &component.outputs.all_slots(), time)?;
+            } else {
+                state.read_outputs(&component.outputs, &component.connected_outputs, time)?;
+            }
         }
     }
     for (index, transfer) in plan.transfers.iter().enumerate() {

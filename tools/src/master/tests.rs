@@ -7,6 +7,7 @@ use std::rc::Rc;
 use std::sync::OnceLock;
 
 use super::*;
+use super::run::RunSummary;
 use crate::fmi::ModelDescription;
 use crate::ssp::fixtures::{step_size_hint, two_moc_ssd, write_system, B_SSV};
 use crate::ssp::{resolve_connections, System};
@@ -406,10 +407,6 @@ fn the_grid_is_integer_nanoseconds_like_libcosim() {
 
 // ---------------------------------------------------------------------------------------
 // The two-moc system through the FMI C API.
-
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
 
 /// The moc FMU as `tools build` bundles it, unpacked.
 fn moc_fmu() -> &'static Path {
