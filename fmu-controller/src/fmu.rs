@@ -11,8 +11,6 @@
 //! sample (zero-order hold) and depend on no input of the same instant.
 
 use fmi2_export::{Context, Fmi2Model, Model, ModelError};
-use fmu_sbs::tanks::Tank;
-use fmu_sbs::SbsParams;
 use serde::{Deserialize, Serialize};
 
 use crate::inverse::Hydraulics;
@@ -22,6 +20,7 @@ use crate::law::{Commands, Controller, Measurements, PitchInertia};
 /// differ only in the [`PitchInertia`] their law uses (SPEC section 7).
 macro_rules! controller_fmu {
     ($name:ident, $id:tt, $inertia:expr, $doc:tt) => {
+fmu_sbs::ballast_design_parameters! {
 #[doc = $doc]
 #[derive(Fmi2Model, Clone, Serialize, Deserialize)]
 #[fmi2(model_identifier = $id, step_size = 0.02)]
@@ -29,73 +28,6 @@ pub struct $name {
     /// Control sample period T; the law runs at start + k T
     #[var(causality = "parameter", unit = "s", start = 0.02, min = 0.0)]
     pub sample_period: f64,
-    /// Pump shut-off head H0 at rated speed (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 120.0, min = 0.0)]
-    pub pump_max_head: f64,
-    /// Pump head H_R at rated flow and speed (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 110.0, min = 0.0)]
-    pub pump_rated_head: f64,
-    /// Pump rated flow Q_R, the delivery cap (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m3/s", display_unit = "L/s", start = 0.02, min = 0.0)]
-    pub pump_rated_flow: f64,
-    /// Pump rated speed N_R, the top of the speed command (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "rad/s", display_unit = "rpm", start = 151.84364492350667, min = 0.0)]
-    pub pump_rated_speed: f64,
-    /// Suction pipe length (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 50.0, min = 0.0)]
-    pub pipe_length: f64,
-    /// Suction pipe diameter (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.2, min = 0.0)]
-    pub pipe_diameter: f64,
-    /// Darcy friction factor of the suction pipe (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "1", start = 0.02, min = 0.0)]
-    pub pipe_friction_factor: f64,
-    /// Drain-valve discharge coefficient C_d (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "1", start = 0.62, min = 0.0, max = 1.0)]
-    pub discharge_coefficient: f64,
-    /// Fully open drain-valve area A_v (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m2", start = 0.012, min = 0.0)]
-    pub valve_area: f64,
-    /// Tank floor area A_w, level = volume / A_w (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m2", start = 0.5, min = 0.0)]
-    pub tank_floor_area: f64,
-    /// Front tank floor x in body axes from O_b (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 10.0)]
-    pub tank_front_x: f64,
-    /// Front tank floor y (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_front_y: f64,
-    /// Front tank floor z, positive down (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.2)]
-    pub tank_front_z: f64,
-    /// Front tank capacity (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m3", start = 0.3, min = 0.0)]
-    pub tank_front_capacity: f64,
-    /// Middle tank floor x (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_middle_x: f64,
-    /// Middle tank floor y (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_middle_y: f64,
-    /// Middle tank floor z, positive down (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.4)]
-    pub tank_middle_z: f64,
-    /// Middle tank capacity (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m3", start = 0.6, min = 0.0)]
-    pub tank_middle_capacity: f64,
-    /// Rear tank floor x (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = -10.0)]
-    pub tank_rear_x: f64,
-    /// Rear tank floor y (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_rear_y: f64,
-    /// Rear tank floor z, positive down (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m", start = 0.2)]
-    pub tank_rear_z: f64,
-    /// Rear tank capacity (same as the sbs parameter)
-    #[var(causality = "parameter", unit = "m3", start = 0.3, min = 0.0)]
-    pub tank_rear_capacity: f64,
-
     /// Altitude h above the sea surface (h = -z_n)
     #[var(causality = "input", unit = "m", start = 50.0)]
     pub altitude: f64,
@@ -220,30 +152,9 @@ pub struct $name {
     /// The last rejection message, to log each fault episode once.
     last_fault: Option<String>,
 }
+}
 
 impl $name {
-    fn hydraulic_params(&self) -> SbsParams {
-        let tank = |x: f64, y: f64, z: f64, capacity_m3: f64| Tank { position_m: [x, y, z], capacity_m3 };
-        SbsParams {
-            pump_max_head_m: self.pump_max_head,
-            pump_rated_head_m: self.pump_rated_head,
-            pump_rated_flow_m3_s: self.pump_rated_flow,
-            pump_rated_speed_rad_s: self.pump_rated_speed,
-            pipe_length_m: self.pipe_length,
-            pipe_diameter_m: self.pipe_diameter,
-            pipe_friction_factor: self.pipe_friction_factor,
-            discharge_coefficient: self.discharge_coefficient,
-            valve_area_m2: self.valve_area,
-            tank_floor_area_m2: self.tank_floor_area,
-            tanks: [
-                tank(self.tank_front_x, self.tank_front_y, self.tank_front_z, self.tank_front_capacity),
-                tank(self.tank_middle_x, self.tank_middle_y, self.tank_middle_z, self.tank_middle_capacity),
-                tank(self.tank_rear_x, self.tank_rear_y, self.tank_rear_z, self.tank_rear_capacity),
-            ],
-            ..SbsParams::default()
-        }
-    }
-
     fn measurements(&self) -> Measurements {
         Measurements {
             altitude_m: self.altitude,
@@ -315,7 +226,7 @@ impl Model for $name {
                 self.sample_period
             )));
         }
-        let hydraulics = Hydraulics::new(&self.hydraulic_params()).map_err(|e| {
+        let hydraulics = Hydraulics::new(&self.design_params()).map_err(|e| {
             // the sbs names its tank parameters like ours
             ModelError::new(e.to_string())
         })?;

@@ -13,103 +13,19 @@ use crate::exchange_momentum::{BodyMotion, ExchangeForm};
 use crate::line_inertance::LineModel;
 use crate::params::SbsParams;
 use crate::servo::PiGains;
-use crate::tanks::Tank;
 use crate::{Sbs, SbsInputs};
 
+crate::ballast_design_parameters! {
 /// Seawater ballast system of the cargo airship: ballast pump on a suction pipe, three tanks (front, middle, rear), orifice drain valves, PI-servoed actuators, reduced line inertance and exchange-momentum wrench, ballast mass properties about the body origin (paper section 2.5, Table 4).
 #[derive(Fmi2Model, Clone, Serialize, Deserialize)]
 #[fmi2(model_identifier = "sbs", stop_time = 1201.0, step_size = 0.01)]
 pub struct SbsFmu {
-    /// Pump shut-off head at rated speed H0
-    #[var(causality = "parameter", unit = "m", start = 120.0, min = 0.0)]
-    pub pump_max_head: f64,
-    /// Pump head at rated flow and speed H_R (< H0)
-    #[var(causality = "parameter", unit = "m", start = 110.0, min = 0.0)]
-    pub pump_rated_head: f64,
-    /// Pump rated flow Q_R, also the delivery cap
-    #[var(
-        causality = "parameter",
-        unit = "m3/s",
-        display_unit = "L/s",
-        start = 0.02,
-        min = 0.0
-    )]
-    pub pump_rated_flow: f64,
-    /// Pump rated speed N_R (1450 rpm), also the top of the speed range
-    #[var(
-        causality = "parameter",
-        unit = "rad/s",
-        display_unit = "rpm",
-        start = 151.84364492350667,
-        min = 0.0
-    )]
-    pub pump_rated_speed: f64,
-    /// Suction pipe length L; the pipe hangs from the middle tank, its end must be in the sea
-    #[var(causality = "parameter", unit = "m", start = 50.0, min = 0.0)]
-    pub pipe_length: f64,
-    /// Suction pipe inner diameter D
-    #[var(causality = "parameter", unit = "m", start = 0.2, min = 0.0)]
-    pub pipe_diameter: f64,
-    /// Darcy friction factor f of the suction pipe
-    #[var(causality = "parameter", unit = "1", start = 0.02, min = 0.0)]
-    pub pipe_friction_factor: f64,
-    /// Drain valve discharge coefficient C_d
-    #[var(
-        causality = "parameter",
-        unit = "1",
-        start = 0.62,
-        min = 0.0,
-        max = 1.0
-    )]
-    pub discharge_coefficient: f64,
-    /// Drain valve area A_v, fully open
-    #[var(causality = "parameter", unit = "m2", start = 0.012, min = 0.0)]
-    pub valve_area: f64,
-    /// Tank floor area A_w (level h = V / A_w)
-    #[var(causality = "parameter", unit = "m2", start = 0.5, min = 0.0)]
-    pub tank_floor_area: f64,
-    /// Front tank reference point x (body FRD from O_b)
-    #[var(causality = "parameter", unit = "m", start = 10.0)]
-    pub tank_front_x: f64,
-    /// Front tank reference point y
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_front_y: f64,
-    /// Front tank reference point z (floor, where the water is lumped)
-    #[var(causality = "parameter", unit = "m", start = 0.2)]
-    pub tank_front_z: f64,
-    /// Front tank capacity
-    #[var(causality = "parameter", unit = "m3", start = 0.3, min = 0.0)]
-    pub tank_front_capacity: f64,
     /// Front tank initial water volume
     #[var(causality = "parameter", unit = "m3", start = 0.0, min = 0.0)]
     pub tank_front_initial_volume: f64,
-    /// Middle tank reference point x
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_middle_x: f64,
-    /// Middle tank reference point y
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_middle_y: f64,
-    /// Middle tank reference point z
-    #[var(causality = "parameter", unit = "m", start = 0.4)]
-    pub tank_middle_z: f64,
-    /// Middle tank capacity
-    #[var(causality = "parameter", unit = "m3", start = 0.6, min = 0.0)]
-    pub tank_middle_capacity: f64,
     /// Middle tank initial water volume
     #[var(causality = "parameter", unit = "m3", start = 0.0, min = 0.0)]
     pub tank_middle_initial_volume: f64,
-    /// Rear tank reference point x
-    #[var(causality = "parameter", unit = "m", start = -10.0)]
-    pub tank_rear_x: f64,
-    /// Rear tank reference point y
-    #[var(causality = "parameter", unit = "m", start = 0.0)]
-    pub tank_rear_y: f64,
-    /// Rear tank reference point z
-    #[var(causality = "parameter", unit = "m", start = 0.2)]
-    pub tank_rear_z: f64,
-    /// Rear tank capacity
-    #[var(causality = "parameter", unit = "m3", start = 0.3, min = 0.0)]
-    pub tank_rear_capacity: f64,
     /// Rear tank initial water volume
     #[var(causality = "parameter", unit = "m3", start = 0.0, min = 0.0)]
     pub tank_rear_initial_volume: f64,
@@ -390,6 +306,7 @@ pub struct SbsFmu {
     pub command_corrections: i32,
     sbs: Option<Sbs>,
 }
+}
 
 impl SbsFmu {
     fn params(&self) -> Result<SbsParams, ModelError> {
@@ -402,30 +319,6 @@ impl SbsFmu {
             _ => ExchangeForm::Consistent,
         };
         Ok(SbsParams {
-            pump_max_head_m: self.pump_max_head,
-            pump_rated_head_m: self.pump_rated_head,
-            pump_rated_flow_m3_s: self.pump_rated_flow,
-            pump_rated_speed_rad_s: self.pump_rated_speed,
-            pipe_length_m: self.pipe_length,
-            pipe_diameter_m: self.pipe_diameter,
-            pipe_friction_factor: self.pipe_friction_factor,
-            discharge_coefficient: self.discharge_coefficient,
-            valve_area_m2: self.valve_area,
-            tank_floor_area_m2: self.tank_floor_area,
-            tanks: [
-                Tank {
-                    position_m: [self.tank_front_x, self.tank_front_y, self.tank_front_z],
-                    capacity_m3: self.tank_front_capacity,
-                },
-                Tank {
-                    position_m: [self.tank_middle_x, self.tank_middle_y, self.tank_middle_z],
-                    capacity_m3: self.tank_middle_capacity,
-                },
-                Tank {
-                    position_m: [self.tank_rear_x, self.tank_rear_y, self.tank_rear_z],
-                    capacity_m3: self.tank_rear_capacity,
-                },
-            ],
             initial_volumes_m3: [
                 self.tank_front_initial_volume,
                 self.tank_middle_initial_volume,
@@ -447,6 +340,7 @@ impl SbsFmu {
             exchange_form,
             water_density_kg_m3: self.water_density,
             max_internal_step_s: self.internal_step,
+            ..self.design_params()
         })
     }
 

@@ -8,6 +8,7 @@
 
 pub mod ballast_mass;
 pub mod commands;
+mod design_parameters;
 pub mod drain;
 pub mod exchange_momentum;
 pub mod fmu;
