@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sbs" guid="{18ffa0dc-bf72-7dde-d9e1-4978c9b0fc31}" description="Seawater ballast system of the cargo airship: ballast pump on a suction pipe, three tanks (front, middle, rear), orifice drain valves, PI-servoed actuators, reduced line inertance and exchange-momentum wrench, ballast mass properties about the body origin (paper section 2.5, Table 4)." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sbs" guid="{2437c094-2451-9e61-8604-498aa686d47e}" description="Seawater ballast system of the cargo airship: ballast pump on a suction pipe, three tanks (front, middle, rear), orifice drain valves, PI-servoed actuators, reduced line inertance and exchange-momentum wrench, ballast mass properties about the body origin (paper section 2.5, Table 4)." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sbs" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -111,7 +111,7 @@
       <Real unit="m2" start="0.5" min="0.0"/>
     </ScalarVariable>
     <!-- Index 11 -->
-    <ScalarVariable name="tank_front_x" valueReference="10" description="Front tank reference point x (body FRD from O_b)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tank_front_x" valueReference="10" description="Front tank reference point x (body FRD from O_b; the front drain's lever arm)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="10.0"/>
     </ScalarVariable>
     <!-- Index 12 -->
@@ -119,7 +119,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
-    <ScalarVariable name="tank_front_z" valueReference="12" description="Front tank reference point z (floor, where the water is lumped)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tank_front_z" valueReference="12" description="Front tank reference point z (floor, where the water is lumped; positive down)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
     <!-- Index 14 -->
@@ -127,44 +127,44 @@
       <Real unit="m3" start="0.3" min="0.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
-    <ScalarVariable name="tank_front_initial_volume" valueReference="14" description="Front tank initial water volume" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="0.0" min="0.0"/>
+    <ScalarVariable name="tank_middle_x" valueReference="14" description="Middle tank reference point x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
-    <ScalarVariable name="tank_middle_x" valueReference="15" description="Middle tank reference point x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tank_middle_y" valueReference="15" description="Middle tank reference point y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
-    <ScalarVariable name="tank_middle_y" valueReference="16" description="Middle tank reference point y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- Index 18 -->
-    <ScalarVariable name="tank_middle_z" valueReference="17" description="Middle tank reference point z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tank_middle_z" valueReference="16" description="Middle tank reference point z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
-    <!-- Index 19 -->
-    <ScalarVariable name="tank_middle_capacity" valueReference="18" description="Middle tank capacity" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 18 -->
+    <ScalarVariable name="tank_middle_capacity" valueReference="17" description="Middle tank capacity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" start="0.6" min="0.0"/>
     </ScalarVariable>
-    <!-- Index 20 -->
-    <ScalarVariable name="tank_middle_initial_volume" valueReference="19" description="Middle tank initial water volume" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- Index 21 -->
-    <ScalarVariable name="tank_rear_x" valueReference="20" description="Rear tank reference point x" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 19 -->
+    <ScalarVariable name="tank_rear_x" valueReference="18" description="Rear tank reference point x (the rear drain's lever arm)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="-10.0"/>
     </ScalarVariable>
-    <!-- Index 22 -->
-    <ScalarVariable name="tank_rear_y" valueReference="21" description="Rear tank reference point y" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 20 -->
+    <ScalarVariable name="tank_rear_y" valueReference="19" description="Rear tank reference point y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- Index 23 -->
-    <ScalarVariable name="tank_rear_z" valueReference="22" description="Rear tank reference point z" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 21 -->
+    <ScalarVariable name="tank_rear_z" valueReference="20" description="Rear tank reference point z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <!-- Index 24 -->
-    <ScalarVariable name="tank_rear_capacity" valueReference="23" description="Rear tank capacity" causality="parameter" variability="fixed" initial="exact">
+    <!-- Index 22 -->
+    <ScalarVariable name="tank_rear_capacity" valueReference="21" description="Rear tank capacity" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3" start="0.3" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 23 -->
+    <ScalarVariable name="tank_front_initial_volume" valueReference="22" description="Front tank initial water volume" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 24 -->
+    <ScalarVariable name="tank_middle_initial_volume" valueReference="23" description="Middle tank initial water volume" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
     <ScalarVariable name="tank_rear_initial_volume" valueReference="24" description="Rear tank initial water volume" causality="parameter" variability="fixed" initial="exact">
@@ -216,7 +216,7 @@
     </ScalarVariable>
     <!-- Index 37 -->
     <ScalarVariable name="internal_step" valueReference="36" description="Largest internal step; each communication step is split evenly" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.001" min="0.0"/>
+      <Real unit="s" start="0.01" min="0.0"/>
     </ScalarVariable>
     <!-- Index 38 -->
     <ScalarVariable name="pump_speed_cmd" valueReference="37" description="Pump speed command (clamped to [0, pump_rated_speed]; non-finite refused)" causality="input" variability="continuous">

@@ -24,6 +24,11 @@ impl Drain {
         (2.0 * crate::G * self.level_m(volume_m3)).sqrt()
     }
 
+    /// sqrt(2 g / A_w): the jet speed is this times sqrt(V).
+    pub fn jet_speed_per_root_volume(&self) -> f64 {
+        (2.0 * crate::G / self.tank_floor_area_m2).sqrt()
+    }
+
     /// Outflow through the valve at opening `tau` in [0, 1].
     pub fn flow_m3_s(&self, opening: f64, volume_m3: f64) -> f64 {
         self.discharge_coefficient * self.valve_area_m2 * opening * self.jet_speed_m_s(volume_m3)
@@ -32,18 +37,13 @@ impl Drain {
     /// kappa in Q = kappa sqrt(V): C_d A_v tau sqrt(2 g / A_w). With it the tank obeys
     /// dV/dt = q_in - kappa sqrt(V), whose drain-only solution is linear in sqrt(V).
     pub fn torricelli_coefficient(&self, opening: f64) -> f64 {
-        self.coefficient(opening, self.torricelli_root())
+        self.coefficient(opening, self.jet_speed_per_root_volume())
     }
 
     /// [`Drain::torricelli_coefficient`] of three openings, the square root taken once.
     pub fn torricelli_coefficients(&self, openings: [f64; 3]) -> [f64; 3] {
-        let root = self.torricelli_root();
+        let root = self.jet_speed_per_root_volume();
         openings.map(|opening| self.coefficient(opening, root))
-    }
-
-    /// sqrt(2 g / A_w).
-    fn torricelli_root(&self) -> f64 {
-        (2.0 * crate::G / self.tank_floor_area_m2).sqrt()
     }
 
     fn coefficient(&self, opening: f64, root: f64) -> f64 {

@@ -63,7 +63,7 @@ pub struct SbsFmu {
     #[var(causality = "parameter", unit = "kg/m3", start = 1025.0, min = 0.0)]
     pub water_density: f64,
     /// Largest internal step; each communication step is split evenly
-    #[var(causality = "parameter", unit = "s", start = 0.001, min = 0.0)]
+    #[var(causality = "parameter", unit = "s", start = 0.01, min = 0.0)]
     pub internal_step: f64,
 
     /// Pump speed command (clamped to [0, pump_rated_speed]; non-finite refused)

@@ -49,7 +49,10 @@ pub struct SbsParams {
     pub line_inertance_length_m: f64,
     pub exchange_form: ExchangeForm,
     pub water_density_kg_m3: f64,
-    /// Upper bound of the internal step; each communication step is split evenly.
+    /// Upper bound of the internal step; each communication step is split evenly. The default
+    /// 10 ms is one internal step per 10 ms communication step: the servos are exact at any
+    /// step, drainage is exact, and against a 0.1 ms reference the nominal mission's volumes
+    /// differ by at most 8 g (README, "Internal step").
     pub max_internal_step_s: f64,
 }
 
@@ -77,7 +80,7 @@ impl Default for SbsParams {
             line_inertance_length_m: 55.240,
             exchange_form: ExchangeForm::Paper,
             water_density_kg_m3: 1025.0,
-            max_internal_step_s: 1e-3,
+            max_internal_step_s: 1e-2,
         }
     }
 }

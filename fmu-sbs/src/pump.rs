@@ -41,7 +41,12 @@ impl Tilt {
     pub fn new(pitch_rad: f64, roll_rad: f64) -> Tilt {
         let (sin_pitch, cos_pitch) = pitch_rad.sin_cos();
         let (sin_roll, cos_roll) = roll_rad.sin_cos();
-        Tilt { sin_pitch, cos_pitch, sin_roll, cos_roll }
+        Tilt {
+            sin_pitch,
+            cos_pitch,
+            sin_roll,
+            cos_roll,
+        }
     }
 
     /// Height of a body point above O_b (positive up).
@@ -104,17 +109,108 @@ impl Pump {
     /// Q = sqrt((H0 n^2 - H_static) / (b + c)), zero when the check valve is closed (speed at
     /// or below 1e-3 N_R, or no head surplus to lift the water), capped at Q_R.
     pub fn flow_m3_s(&self, speed_rad_s: f64, static_head_m: f64) -> f64 {
-        if speed_rad_s <= CHECK_VALVE_SPEED_FRACTION * self.rated_speed_rad_s {
+        if self.check_valve_shut_by_speed(speed_rad_s) {
             return 0.0;
         }
         let n = speed_rad_s / self.rated_speed_rad_s;
-        let surplus_m = self.max_head_m * n * n - static_head_m;
+        self.flow_at_surplus_m3_s(self.max_head_m * n * n - static_head_m)
+    }
+
+    /// Mean delivered flow over a step in which the speed passes monotonically through
+    /// `speeds_rad_s` (start, middle, end) against a static head held at `static_head_m`.
+    ///
+    /// The delivered flow is a function of the surplus head S = H0 (N/N_R)^2 - H_static alone,
+    /// Q(S) = min(sqrt(S / (b + c)), Q_R) for S > 0, else 0, with a kink at each end: it
+    /// rises as sqrt(S) from the lift threshold, where its slope is infinite, and stops at the
+    /// cap. A quadrature of Q over time is poor across them (the trapezoidal rule on the
+    /// operating points at a 10 ms step's ends was off by 0.3 kg over the nominal mission).
+    /// Instead S(t) is taken piecewise linear through its values at the three instants and Q
+    /// integrated exactly over each half-step: dt = dS / S', so the half's mean is
+    /// (F(S_b) - F(S_a)) / (S_b - S_a) with F the antiderivative of Q(S). Within the part of a
+    /// half with the speed at or below the check valve's threshold, located by linear
+    /// interpolation of the speed, no water flows. Whole steps above the cap or below the lift
+    /// give Q_R or 0 exactly.
+    pub fn mean_flow_m3_s(&self, speeds_rad_s: [f64; 3], static_head_m: f64) -> f64 {
+        let [start, mid, end] = speeds_rad_s;
+        0.5 * (self.half_step_mean_flow_m3_s(start, mid, static_head_m)
+            + self.half_step_mean_flow_m3_s(mid, end, static_head_m))
+    }
+
+    /// [`Pump::mean_flow_m3_s`] over a half step from speed `a` to speed `b`.
+    fn half_step_mean_flow_m3_s(&self, a_rad_s: f64, b_rad_s: f64, static_head_m: f64) -> f64 {
+        let threshold = CHECK_VALVE_SPEED_FRACTION * self.rated_speed_rad_s;
+        let (a_open, b_open) = (a_rad_s > threshold, b_rad_s > threshold);
+        if !(a_open || b_open) {
+            return 0.0;
+        }
+        let surplus = |speed: f64| {
+            let n = speed / self.rated_speed_rad_s;
+            self.max_head_m * n * n - static_head_m
+        };
+        if a_open && b_open {
+            return self.mean_flow_for_linear_surplus_m3_s(surplus(a_rad_s), surplus(b_rad_s));
+        }
+        // The check valve opens or closes within the half: the open part's fraction.
+        let (open_rad_s, shut_rad_s) = if a_open {
+            (a_rad_s, b_rad_s)
+        } else {
+            (b_rad_s, a_rad_s)
+        };
+        let open_fraction = (open_rad_s - threshold) / (open_rad_s - shut_rad_s);
+        open_fraction
+            * self.mean_flow_for_linear_surplus_m3_s(surplus(threshold), surplus(open_rad_s))
+    }
+
+    /// Mean of Q(S) while S moves linearly from `a_m` to `b_m`.
+    fn mean_flow_for_linear_surplus_m3_s(&self, a_m: f64, b_m: f64) -> f64 {
+        let cap_m = self.cap_surplus_m();
+        if a_m <= 0.0 && b_m <= 0.0 {
+            return 0.0;
+        }
+        if a_m >= cap_m && b_m >= cap_m {
+            return self.rated_flow_m3_s;
+        }
+        // Below a relative change of 3e-5 the midpoint rule (relative error (dS/S)^2 / 96) is
+        // more accurate than the difference quotient (rounding error about 2e-16 S/dS).
+        if (b_m - a_m).abs() <= 3e-5 * a_m.abs().max(b_m.abs()) {
+            return self.flow_at_surplus_m3_s(0.5 * (a_m + b_m));
+        }
+        (self.flow_antiderivative_m4_s(b_m) - self.flow_antiderivative_m4_s(a_m)) / (b_m - a_m)
+    }
+
+    /// S = (b + c) Q_R^2: the surplus at which the cap binds.
+    fn cap_surplus_m(&self) -> f64 {
+        (self.curve_coefficient_s2_m5 + self.friction_coefficient_s2_m5)
+            * self.rated_flow_m3_s
+            * self.rated_flow_m3_s
+    }
+
+    /// Q(S).
+    fn flow_at_surplus_m3_s(&self, surplus_m: f64) -> f64 {
         if surplus_m <= 0.0 {
             return 0.0;
         }
         (surplus_m / (self.curve_coefficient_s2_m5 + self.friction_coefficient_s2_m5))
             .sqrt()
             .min(self.rated_flow_m3_s)
+    }
+
+    /// F(S) = int_0^S Q(s) ds: (2/3) S sqrt(S / (b + c)) up to the cap, then growing at Q_R.
+    fn flow_antiderivative_m4_s(&self, surplus_m: f64) -> f64 {
+        let cap_m = self.cap_surplus_m();
+        if surplus_m <= 0.0 {
+            0.0
+        } else if surplus_m < cap_m {
+            let k = self.curve_coefficient_s2_m5 + self.friction_coefficient_s2_m5;
+            2.0 / 3.0 * surplus_m * (surplus_m / k).sqrt()
+        } else {
+            self.rated_flow_m3_s * (surplus_m - cap_m / 3.0)
+        }
+    }
+
+    /// At or below 1e-3 N_R the check valve is shut whatever the head: no flow.
+    pub fn check_valve_shut_by_speed(&self, speed_rad_s: f64) -> bool {
+        speed_rad_s <= CHECK_VALVE_SPEED_FRACTION * self.rated_speed_rad_s
     }
 
     /// Speed whose operating point delivers `flow_m3_s` against `static_head_m`: the inverse
@@ -274,5 +370,86 @@ mod tests {
         assert_relative_eq!(height_above_origin_m([0.0, 0.0, 0.4], 0.0, 0.0), -0.4);
         // Roll lifts a starboard point (+y) when the right wing goes up (phi < 0).
         assert!(height_above_origin_m([0.0, 1.0, 0.0], 0.0, -0.1) > 0.0);
+    }
+
+    /// int_0^h Q(n(t), H) dt / h by the midpoint rule on 100 000 points.
+    fn fine_mean_flow(p: &Pump, speed: &dyn Fn(f64) -> f64, h: f64, h_static: f64) -> f64 {
+        let n = 100_000;
+        (0..n)
+            .map(|k| p.flow_m3_s(speed((k as f64 + 0.5) * h / n as f64), h_static))
+            .sum::<f64>()
+            / n as f64
+    }
+
+    #[test]
+    fn step_mean_flow_is_exact_across_the_lift_threshold_and_the_cap() {
+        let p = table4();
+        let n_rated = p.rated_speed_rad_s;
+        let h = 0.01;
+        let h_static = 2.6;
+        // Spin-up from rest to N_R with T = 0.1 s and spin-down: the lift threshold (0.147 N_R)
+        // is crossed at 16 ms, the cap (0.325 N_R) at 39 ms; coming down at 112 and 192 ms.
+        let up = |t: f64| n_rated * (1.0 - (-t / 0.1).exp());
+        let down = |t: f64| n_rated * (-t / 0.1).exp();
+        let (mut worst, mut worst_trapezoid): (f64, f64) = (0.0, 0.0);
+        let (mut volume_error_m3, mut trapezoid_volume_error_m3, mut volume_m3) = (0.0, 0.0, 0.0);
+        for speed in [&up as &dyn Fn(f64) -> f64, &down] {
+            for k in 0..30 {
+                let t0 = k as f64 * h;
+                let shifted = |t: f64| speed(t0 + t);
+                let mean = p.mean_flow_m3_s([shifted(0.0), shifted(0.5 * h), shifted(h)], h_static);
+                let reference = fine_mean_flow(&p, &shifted, h, h_static);
+                let trapezoid =
+                    0.5 * (p.flow_m3_s(shifted(0.0), h_static) + p.flow_m3_s(shifted(h), h_static));
+                worst = worst.max((mean - reference).abs());
+                worst_trapezoid = worst_trapezoid.max((trapezoid - reference).abs());
+                volume_error_m3 += (mean - reference) * h;
+                trapezoid_volume_error_m3 += (trapezoid - reference) * h;
+                volume_m3 += reference * h;
+            }
+        }
+        println!(
+            "largest error of a step mean {:.2e} Q_R (trapezoidal rule {:.2e} Q_R); over the \
+             spin-up and spin-down {:.2} g of {:.1} kg (trapezoidal rule {:.2} g)",
+            worst / p.rated_flow_m3_s,
+            worst_trapezoid / p.rated_flow_m3_s,
+            volume_error_m3 * 1025e3,
+            volume_m3 * 1025.0,
+            trapezoid_volume_error_m3 * 1025e3,
+        );
+        // What remains is the curvature of S(t) within the half steps, 1e-3 of the flow.
+        assert!(worst < 5e-3 * p.rated_flow_m3_s, "{worst}");
+        assert!(
+            volume_error_m3.abs() < 3e-4 * volume_m3,
+            "{volume_error_m3}"
+        );
+        // Whole steps above the cap or below the lift threshold are exact.
+        let capped = [0.5, 0.6, 0.7].map(|f| f * n_rated);
+        assert_eq!(p.mean_flow_m3_s(capped, h_static), p.rated_flow_m3_s);
+        let shut = [0.1, 0.12, 0.14].map(|f| f * n_rated);
+        assert_eq!(p.mean_flow_m3_s(shut, h_static), 0.0);
+        // Held speed: the operating point itself.
+        let held = [0.25 * n_rated; 3];
+        assert_relative_eq!(
+            p.mean_flow_m3_s(held, h_static),
+            p.flow_m3_s(held[0], h_static),
+            max_relative = 1e-14
+        );
+    }
+
+    #[test]
+    fn step_mean_flow_closes_the_check_valve_at_its_speed_threshold() {
+        // Below sea level the line siphons at any speed above the threshold (1e-3 N_R).
+        let p = table4();
+        let threshold = CHECK_VALVE_SPEED_FRACTION * p.rated_speed_rad_s;
+        let h_static = -0.3;
+        let linear = |t: f64| threshold * (0.5 + 100.0 * t);
+        let speeds = [linear(0.0), linear(0.005), linear(0.01)];
+        let reference = fine_mean_flow(&p, &linear, 0.01, h_static);
+        assert_relative_eq!(
+            p.mean_flow_m3_s(speeds, h_static),
+            reference,
+            max_relative = 1e-4
+        );
     }
 }

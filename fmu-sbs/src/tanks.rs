@@ -70,9 +70,13 @@ pub struct VolumeStep {
     pub outflow_m3_s: f64,
     /// Mean inflow that did not fit below the capacity.
     pub overflow_m3_s: f64,
+    /// Mean over the step of the outflow times its jet speed (m^4/s^2): the jet's momentum
+    /// flux per unit density, as paper eq. 4 needs it.
+    pub jet_momentum_m4_s2: f64,
 }
 
-/// Advances dV/dt = q_in - kappa sqrt(V) over `h_s` with constant q_in and kappa.
+/// Advances dV/dt = q_in - kappa sqrt(V) over `h_s` with constant q_in and kappa; the jet
+/// leaves at `jet_speed_per_root_volume` sqrt(V) (sqrt(2 g / A_w) sqrt(V) = sqrt(2 g h)).
 ///
 /// Trapezoidal rule with the outflow taken as kappa (sqrt(V) + sqrt(V_new)) / 2, solved in
 /// closed form as a quadratic in sqrt(V_new). For pure drainage it reproduces the exact
@@ -80,13 +84,31 @@ pub struct VolumeStep {
 /// that reaches zero); with inflow it is second order. The new volume is then formed from the
 /// mean rates, V_new = V + h (q_in - q_out - q_over), so the water moved is exactly what the
 /// rates report.
+///
+/// With sqrt(V) linear in time over the step, as the scheme takes it, the jet momentum flux
+/// kappa sqrt(V) c sqrt(V) (c = `jet_speed_per_root_volume`) has the mean
+/// kappa c (s^2 + s s_new + s_new^2) / 3, s = sqrt(V): for pure drainage this is the exact
+/// (2/3) c (s^3 - s_new^3) / h, also when the tank empties within the step (s_new = 0 at
+/// t = 2 s / kappa). Inflow through an emptied tank leaves at zero head and adds no momentum.
+///
+/// Neither inflow nor an open drain: the volume stays, and the arithmetic is skipped (it
+/// would give the same bits).
 pub fn advance_volume(
     volume_m3: f64,
     capacity_m3: f64,
     inflow_m3_s: f64,
     kappa: f64,
+    jet_speed_per_root_volume: f64,
     h_s: f64,
 ) -> VolumeStep {
+    if inflow_m3_s == 0.0 && kappa == 0.0 {
+        return VolumeStep {
+            volume_m3,
+            outflow_m3_s: 0.0,
+            overflow_m3_s: 0.0,
+            jet_momentum_m4_s2: 0.0,
+        };
+    }
     let available_m3 = volume_m3 + h_s * inflow_m3_s;
     let a = 0.5 * h_s * kappa;
     let s = volume_m3.sqrt();
@@ -95,6 +117,7 @@ pub fn advance_volume(
         volume_m3: 0.0,
         outflow_m3_s: available_m3 / h_s,
         overflow_m3_s: 0.0,
+        jet_momentum_m4_s2: 2.0 / 3.0 * jet_speed_per_root_volume * s * volume_m3 / h_s,
     };
     if c <= 0.0 {
         return empties;
@@ -106,17 +129,21 @@ pub fn advance_volume(
         // Only reachable through rounding when the tank empties at the end of the step.
         return empties;
     }
+    let jet_momentum_m4_s2 =
+        kappa * jet_speed_per_root_volume * (volume_m3 + s * s_new + s_new * s_new) / 3.0;
     if volume_new_m3 > capacity_m3 {
         return VolumeStep {
             volume_m3: capacity_m3,
             outflow_m3_s,
             overflow_m3_s: (volume_new_m3 - capacity_m3) / h_s,
+            jet_momentum_m4_s2,
         };
     }
     VolumeStep {
         volume_m3: volume_new_m3,
         outflow_m3_s,
         overflow_m3_s: 0.0,
+        jet_momentum_m4_s2,
     }
 }
 
@@ -126,6 +153,8 @@ pub struct Transfer {
     /// Pump water stored in each tank.
     pub fill_m3_s: [f64; 3],
     pub drain_m3_s: [f64; 3],
+    /// Mean jet momentum flux per unit density of each drain (see [`VolumeStep`]).
+    pub jet_momentum_m4_s2: [f64; 3],
     /// Pump water spilled overboard because every tank it could go to was full.
     pub overflow_m3_s: f64,
     /// A full side tank's share went to the other side tank.
@@ -206,7 +235,8 @@ impl Tanks {
     /// Altitude above the sea of each tank's reference point (the first two terms of
     /// [`crate::pump::static_head_m`]), for an attitude held over a step.
     pub fn port_altitudes_m(&self, altitude_m: f64, tilt: &Tilt) -> [f64; 3] {
-        self.tanks.map(|t| altitude_m + tilt.height_above_origin_m(t.position_m))
+        self.tanks
+            .map(|t| altitude_m + tilt.height_above_origin_m(t.position_m))
     }
 
     /// [`Tanks::receiving_head_m`] from the port altitudes: port altitude + level of the
@@ -232,10 +262,18 @@ impl Tanks {
         h_s: f64,
     ) -> Transfer {
         let v = self.volumes_m3;
+        let jet_speed_per_root_volume = drain.jet_speed_per_root_volume();
         let kappa = drain.torricelli_coefficients(openings);
         let step = |id: TankId, inflow_m3_s: f64| {
             let i = id.index();
-            advance_volume(v[i], self.tanks[i].capacity_m3, inflow_m3_s, kappa[i], h_s)
+            advance_volume(
+                v[i],
+                self.tanks[i].capacity_m3,
+                inflow_m3_s,
+                kappa[i],
+                jet_speed_per_root_volume,
+                h_s,
+            )
         };
         let middle = step(TankId::Middle, pump_m3_s);
         let to_front = split * middle.overflow_m3_s;
@@ -268,6 +306,11 @@ impl Tanks {
                 fill_rear_m3_s,
             ],
             drain_m3_s: [front.outflow_m3_s, middle.outflow_m3_s, rear.outflow_m3_s],
+            jet_momentum_m4_s2: [
+                front.jet_momentum_m4_s2,
+                middle.jet_momentum_m4_s2,
+                rear.jet_momentum_m4_s2,
+            ],
             overflow_m3_s: spilled_m3_s,
             redirected,
         }
@@ -295,7 +338,7 @@ mod tests {
         let h = 0.01;
         let (mut v, mut t, mut drained) = (0.3, 0.0, 0.0);
         while v > 0.0 {
-            let s = advance_volume(v, 0.3, 0.0, kappa, h);
+            let s = advance_volume(v, 0.3, 0.0, kappa, DRAIN.jet_speed_per_root_volume(), h);
             drained += s.outflow_m3_s * h;
             v = s.volume_m3;
             t += h;
@@ -308,7 +351,14 @@ mod tests {
     #[test]
     fn pure_drainage_step_is_the_exact_torricelli_solution() {
         let kappa = DRAIN.torricelli_coefficient(0.37);
-        let s = advance_volume(0.21, 0.3, 0.0, kappa, 0.5);
+        let s = advance_volume(
+            0.21,
+            0.3,
+            0.0,
+            kappa,
+            DRAIN.jet_speed_per_root_volume(),
+            0.5,
+        );
         assert_relative_eq!(
             s.volume_m3.sqrt(),
             0.21f64.sqrt() - 0.25 * kappa,
@@ -322,6 +372,24 @@ mod tests {
     }
 
     #[test]
+    fn drain_jet_momentum_is_the_exact_integral_at_any_step() {
+        // int Q v_rel dt = int kappa sqrt(V) c sqrt(V) dt with d sqrt(V)/dt = -kappa/2:
+        // (2/3) c V0^(3/2) for a tank drained empty, whatever the step and the emptying time.
+        let c = DRAIN.jet_speed_per_root_volume();
+        let exact = 2.0 / 3.0 * c * 0.3f64.powf(1.5);
+        for (opening, h) in [(1.0, 0.01), (0.37, 0.5), (1.0, 7.0)] {
+            let kappa = DRAIN.torricelli_coefficient(opening);
+            let (mut v, mut momentum) = (0.3, 0.0);
+            while v > 0.0 {
+                let s = advance_volume(v, 0.3, 0.0, kappa, c, h);
+                momentum += s.jet_momentum_m4_s2 * h;
+                v = s.volume_m3;
+            }
+            assert_relative_eq!(momentum, exact, max_relative = 1e-12);
+        }
+    }
+
+    #[test]
     fn filling_against_an_open_drain_settles_at_the_balance_level() {
         // dV/dt = q - kappa sqrt(V) = 0 at V* = (q / kappa)^2.
         let kappa = DRAIN.torricelli_coefficient(1.0);
@@ -329,7 +397,7 @@ mod tests {
         let v_star = (q / kappa).powi(2);
         let mut v = 0.0;
         for _ in 0..60_000 {
-            let s = advance_volume(v, 0.6, q, kappa, 0.01);
+            let s = advance_volume(v, 0.6, q, kappa, DRAIN.jet_speed_per_root_volume(), 0.01);
             assert_relative_eq!(
                 s.volume_m3,
                 v + 0.01 * (q - s.outflow_m3_s),
