@@ -79,8 +79,51 @@ pub struct SavedState<M> {
     initialized: bool,
 }
 
+/// What a set call may do with one value reference in one state, resolved once per instance
+/// from the declarations so that a set call checks each value with one table lookup.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum SetRule {
+    Refused,
+    /// An input: the value only has to be valid for its type.
+    Input,
+    /// A parameter: also within its [min, max].
+    Parameter,
+    /// Another variable with an exact or approximate start value.
+    Other,
+}
+
+/// Set rules by value reference, for one state.
+type SetRules = Box<[(BaseType, SetRule)]>;
+
+/// The set rules in Instantiated, InitializationMode and StepComplete (the settable states).
+fn set_rules(variables: &[VariableInfo]) -> [SetRules; 3] {
+    let allowed: [fn(&VariableInfo) -> bool; 3] = [
+        VariableInfo::settable_when_instantiated,
+        VariableInfo::settable_in_initialization,
+        VariableInfo::settable_after_initialization,
+    ];
+    allowed.map(|allowed| {
+        variables
+            .iter()
+            .map(|var| {
+                let rule = if !allowed(var) {
+                    SetRule::Refused
+                } else {
+                    match var.causality {
+                        Causality::Input => SetRule::Input,
+                        Causality::Parameter => SetRule::Parameter,
+                        _ => SetRule::Other,
+                    }
+                };
+                (var.base_type, rule)
+            })
+            .collect()
+    })
+}
+
 pub struct Instance<M: Model> {
     model: M,
+    set_rules: [SetRules; 3],
     pub(crate) ctx: Context,
     pub(crate) state: State,
     time: f64,
@@ -97,6 +140,7 @@ impl<M: Model> Instance<M> {
     pub fn new(ctx: Context) -> Self {
         Instance {
             model: M::default(),
+            set_rules: set_rules(M::variables()),
             ctx,
             state: State::Instantiated,
             time: 0.0,
@@ -233,17 +277,20 @@ impl<M: Model> Instance<M> {
     }
 
     /// The variable `vr` if it is of type `base` and may be set in the current state.
-    fn settable(&self, base: BaseType, vr: u32) -> Option<&'static VariableInfo> {
-        let var = M::variable(vr).filter(|v| v.base_type == base)?;
-        let allowed = match self.state {
-            State::Instantiated => var.settable_when_instantiated(),
-            State::InitializationMode => var.settable_in_initialization(),
-            _ => var.settable_after_initialization(),
+    /// The set rule of `vr` as a `base` variable in the present (settable) state.
+    fn set_rule(&self, base: BaseType, vr: u32) -> SetRule {
+        let rules = match self.state {
+            State::Instantiated => &self.set_rules[0],
+            State::InitializationMode => &self.set_rules[1],
+            _ => &self.set_rules[2],
         };
-        allowed.then_some(var)
+        match rules.get(vr as usize) {
+            Some(&(declared, rule)) if declared == base => rule,
+            _ => SetRule::Refused,
+        }
     }
 
-    /// Why `vr` is not [`Instance::settable`]: the message is only formatted when a call fails.
+    /// Why `vr` cannot be set now: the message is only formatted when a call fails.
     #[cold]
     fn not_settable(&self, function: &str, base: BaseType, vr: u32) -> CallError {
         CallError::Rejected(match M::variable(vr).filter(|v| v.base_type == base) {
@@ -259,25 +306,33 @@ impl<M: Model> Instance<M> {
     }
 
     /// Validate a whole set call before applying any of it, so a rejected call changes nothing.
+    /// `valid` is the check of the value for its type alone; `check` (given the declaration)
+    /// explains a value `valid` refuses and applies the parameters' further checks.
+    #[allow(clippy::too_many_arguments)]
     fn set_values<T: Copy>(
         &mut self,
         function: &str,
         base: BaseType,
         vrs: &[u32],
         values: &[T],
+        valid: impl Fn(T) -> bool,
         check: impl Fn(&VariableInfo, T) -> Option<String>,
         apply: impl Fn(&mut M, u32, T) -> bool,
     ) -> CallResult {
         self.expect_state(function, SETTABLE)?;
         let mut any_input = false;
         for (&vr, &value) in vrs.iter().zip(values) {
-            let Some(var) = self.settable(base, vr) else {
+            let rule = self.set_rule(base, vr);
+            if rule == SetRule::Refused {
                 return Err(self.not_settable(function, base, vr));
-            };
-            if let Some(message) = check(var, value) {
-                return reject(format!("{function}: {message}"));
             }
-            any_input |= var.causality == Causality::Input;
+            if rule == SetRule::Parameter || !valid(value) {
+                let var = M::variable(vr).expect("a settable value reference is declared");
+                if let Some(message) = check(var, value) {
+                    return reject(format!("{function}: {message}"));
+                }
+            }
+            any_input |= rule == SetRule::Input;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             apply(&mut self.model, vr, value);
@@ -355,14 +410,14 @@ impl<M: Model> Instance<M> {
                 None
             }
         };
-        self.set_values("fmi2SetReal", BaseType::Real, vrs, values, check, M::set_real)
+        self.set_values("fmi2SetReal", BaseType::Real, vrs, values, f64::is_finite, check, M::set_real)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> CallResult {
         let check = |var: &VariableInfo, value: i32| {
             (var.causality == Causality::Parameter).then(|| var.range_violation(f64::from(value)))?
         };
-        self.set_values("fmi2SetInteger", BaseType::Integer, vrs, values, check, M::set_integer)
+        self.set_values("fmi2SetInteger", BaseType::Integer, vrs, values, |_| true, check, M::set_integer)
     }
 
     /// Booleans as C passes them: `fmi2True` (1) or `fmi2False` (0), anything else is rejected.
@@ -371,12 +426,13 @@ impl<M: Model> Instance<M> {
             (value != abi::fmi2True && value != abi::fmi2False)
                 .then(|| format!("'{}' = {value} is neither fmi2True nor fmi2False", var.name))
         };
+        let valid = |value| value == abi::fmi2True || value == abi::fmi2False;
         let apply = |m: &mut M, vr, value| m.set_boolean(vr, value == abi::fmi2True);
-        self.set_values("fmi2SetBoolean", BaseType::Boolean, vrs, values, check, apply)
+        self.set_values("fmi2SetBoolean", BaseType::Boolean, vrs, values, valid, check, apply)
     }
 
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> CallResult {
-        self.set_values("fmi2SetString", BaseType::String, vrs, values, |_, _| None, |m, vr, v| m.set_string(vr, v))
+        self.set_values("fmi2SetString", BaseType::String, vrs, values, |_| true, |_, _| None, |m, vr, v| m.set_string(vr, v))
     }
 
     pub fn save_state(&self) -> SavedState<M> {

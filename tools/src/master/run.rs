@@ -50,10 +50,8 @@ struct Cadences {
     periods: Vec<u64>,
     /// `count` is a multiple of `periods[i]`.
     due: Vec<bool>,
-    /// Index into `periods` of each component's multiplier, each transfer's period and of
-    /// the recording interval.
+    /// Index into `periods` of each component's multiplier and of the recording interval.
     component: Vec<usize>,
-    transfer: Vec<usize>,
     record: usize,
 }
 
@@ -67,14 +65,15 @@ impl Cadences {
             })
         };
         let component = plan.components.iter().map(|c| index(c.multiplier)).collect();
-        let transfer = plan.transfers.iter().map(|t| index(t.period)).collect();
+        for transfer in &plan.transfers {
+            index(transfer.period);
+        }
         let record = index(plan.record_every);
         Cadences {
             count: 0,
             due: vec![false; periods.len()],
             periods,
             component,
-            transfer,
             record,
         }
     }
@@ -91,8 +90,10 @@ impl Cadences {
         self.due[self.component[index]]
     }
 
-    fn transfer(&self, index: usize) -> bool {
-        self.due[self.transfer[index]]
+    /// The index of `period` (a component's multiplier, a transfer period or the recording
+    /// interval of the plan).
+    fn of_period(&self, period: u64) -> usize {
+        self.periods.iter().position(|&p| p == period).expect("a period of the plan")
     }
 
     fn record(&self) -> bool {
@@ -102,6 +103,74 @@ impl Cadences {
     /// A row is due at one of the `steps` counts from this one.
     fn records_within(&self, steps: u64) -> bool {
         self.count.next_multiple_of(self.periods[self.record]) < self.count + steps
+    }
+}
+
+/// A copy from an output slot of one component to an input slot of another.
+#[derive(Debug, Clone, Copy)]
+struct Route {
+    from: usize,
+    from_slot: usize,
+    to: usize,
+    to_slot: usize,
+}
+
+/// The transfers of one period, by kind, with the components they write to: the step loop
+/// tests the period once and copies without looking at the kind.
+struct Routes {
+    cadence: usize,
+    real: Vec<Route>,
+    integer: Vec<Route>,
+    boolean: Vec<Route>,
+    targets: Vec<usize>,
+}
+
+impl Routes {
+    fn of_plan(plan: &Plan, cadences: &Cadences) -> Vec<Routes> {
+        let mut groups: Vec<Routes> = Vec::new();
+        for transfer in &plan.transfers {
+            let cadence = cadences.of_period(transfer.period);
+            let group = match groups.iter().position(|g| g.cadence == cadence) {
+                Some(i) => &mut groups[i],
+                None => {
+                    groups.push(Routes {
+                        cadence,
+                        real: Vec::new(),
+                        integer: Vec::new(),
+                        boolean: Vec::new(),
+                        targets: Vec::new(),
+                    });
+                    groups.last_mut().expect("just pushed")
+                }
+            };
+            let route = Route {
+                from: transfer.from,
+                from_slot: transfer.from_slot,
+                to: transfer.to,
+                to_slot: transfer.to_slot,
+            };
+            match transfer.kind {
+                Kind::Real => group.real.push(route),
+                Kind::Integer => group.integer.push(route),
+                Kind::Boolean => group.boolean.push(route),
+            }
+            if !group.targets.contains(&transfer.to) {
+                group.targets.push(transfer.to);
+            }
+        }
+        groups
+    }
+}
+
+/// Copies along `routes` the values `slots` picks from the outputs to the inputs.
+fn copy_along<S, T: Copy>(
+    routes: &[Route],
+    states: &mut [State<S>],
+    slots: fn(&mut Values) -> &mut Vec<T>,
+) {
+    for route in routes {
+        let value = slots(&mut states[route.from].outputs)[route.from_slot];
+        slots(&mut states[route.to].inputs)[route.to_slot] = value;
     }
 }
 
@@ -208,6 +277,7 @@ pub fn run<S: CosimSlave>(
     let start = plan.start_time;
     let mut cadences = Cadences::new(plan);
     cadences.at(0);
+    let routes = Routes::of_plan(plan, &cadences);
     // The header first: a run that fails in initialization still leaves a readable file.
     recorder.header(&plan.column_names)?;
 
@@ -237,7 +307,7 @@ pub fn run<S: CosimSlave>(
             .map_err(failed(state.name, start))?;
     }
     for _ in 0..plan.components.len() {
-        exchange(plan, &mut states, &cadences, start)?;
+        exchange(plan, &routes, &mut states, &cadences, start)?;
         for (component, state) in plan.components.iter().zip(&mut states) {
             state.write_inputs(&component.inputs, start)?;
         }
@@ -248,7 +318,7 @@ pub fn run<S: CosimSlave>(
             .exit_initialization_mode()
             .map_err(failed(state.name, start))?;
     }
-    exchange(plan, &mut states, &cadences, start)?;
+    exchange(plan, &routes, &mut states, &cadences, start)?;
 
     let mut row = vec![0.0; plan.columns.len()];
     record(plan, &states, &mut row);
@@ -273,7 +343,7 @@ pub fn run<S: CosimSlave>(
         let count = k + 1;
         let now = plan.clock.time(count);
         cadences.at(count);
-        exchange(plan, &mut states, &cadences, now)?;
+        exchange(plan, &routes, &mut states, &cadences, now)?;
         if cadences.record() {
             record(plan, &states, &mut row);
             recorder.row(now, &row)?;
@@ -301,6 +371,7 @@ pub fn run<S: CosimSlave>(
 /// (libcosim's `calculate_and_transfer`).
 fn exchange<S: CosimSlave>(
     plan: &Plan,
+    routes: &[Routes],
     states: &mut [State<S>],
     cadences: &Cadences,
     time: f64,
@@ -314,32 +385,18 @@ fn exchange<S: CosimSlave>(
             }
         }
     }
-    for (index, transfer) in plan.transfers.iter().enumerate() {
-        if !cadences.transfer(index) {
+    for group in routes {
+        if !cadences.due[group.cadence] {
             continue;
         }
-        let from = &states[transfer.from].outputs;
-        let value = match transfer.kind {
-            Kind::Real => Scalar::Real(from.real[transfer.from_slot]),
-            Kind::Integer => Scalar::Integer(from.integer[transfer.from_slot]),
-            Kind::Boolean => Scalar::Boolean(from.boolean[transfer.from_slot]),
-        };
-        let to = &mut states[transfer.to];
-        match value {
-            Scalar::Real(v) => to.inputs.real[transfer.to_slot] = v,
-            Scalar::Integer(v) => to.inputs.integer[transfer.to_slot] = v,
-            Scalar::Boolean(v) => to.inputs.boolean[transfer.to_slot] = v,
+        copy_along(&group.real, states, |v| &mut v.real);
+        copy_along(&group.integer, states, |v| &mut v.integer);
+        copy_along(&group.boolean, states, |v| &mut v.boolean);
+        for &target in &group.targets {
+            states[target].inputs_changed = true;
         }
-        to.inputs_changed = true;
     }
     Ok(())
-}
-
-/// One value in transit from an output slot to an input slot.
-enum Scalar {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
 }
 
 /// The recorded columns as f64.
