@@ -36,12 +36,16 @@ impl AddedMass {
     /// with v_r = v - v_w. Eq. 7 writes the Munk term with v_b; with wind we use the
     /// air-relative velocity (Fossen's C_A(nu_r)), which is what makes the force part of eq. 7
     /// Galilean invariant too. Without wind both are the same.
+    #[inline]
     pub fn convective_wrench(&self, v_b: &Vector3<f64>, w_b: &Vector3<f64>, wind_b: &Vector3<f64>) -> Vector6<f64> {
         let m = Vector3::from(self.translation_kg);
         let i = Vector3::from(self.rotation_kg_m2);
         let v_r = v_b - wind_b;
-        let wind_rate = -w_b.cross(wind_b);
-        let force = -w_b.cross(&m.component_mul(&v_r)) + m.component_mul(&wind_rate);
+        let mut force = -w_b.cross(&m.component_mul(&v_r));
+        if *wind_b != Vector3::zeros() {
+            let wind_rate = -w_b.cross(wind_b);
+            force += m.component_mul(&wind_rate);
+        }
         let moment = -v_r.cross(&m.component_mul(&v_r)) - w_b.cross(&i.component_mul(w_b));
         Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
     }

@@ -68,6 +68,7 @@ impl FinModel {
     /// `v_local_m_s` relative to them (body axes):
     /// F = -1/2 rho S_f (eta_f a_f |u| + C_Dcf |v_c|) v_c, v_c = (0, v, w) the cross-flow.
     /// This is S_f q (eta_f a_f sin a |cos a| + C_Dcf sin^2 a) against the cross-flow.
+    #[inline]
     pub fn normal_force_n(&self, density_kg_m3: f64, v_local_m_s: &Vector3<f64>) -> Vector3<f64> {
         let cross = Vector3::new(0.0, v_local_m_s.y, v_local_m_s.z);
         let k = self.efficiency * self.lift_slope_per_rad * v_local_m_s.x.abs() + self.crossflow_drag * cross.norm();
@@ -404,9 +405,10 @@ impl AeroTable {
 
     /// [C_Fx, C_Fz, C_My] at `alpha_rad`. No allocation; the three splines share their
     /// knots (built from one angle column), so the interval is found once.
+    #[inline]
     pub fn coefficients(&self, alpha_rad: f64) -> [f64; 3] {
-        let at = self.c_fx.interval(alpha_rad);
-        [self.c_fx.eval_in(at), self.c_fz.eval_in(at), self.c_my.eval_in(at)]
+        let at = self.c_fx.locate(alpha_rad);
+        [self.c_fx.eval_at(&at), self.c_fz.eval_at(&at), self.c_my.eval_at(&at)]
     }
 
     /// The interpolated curves on `points` angles over 0..180 deg (for a Figure-6-like plot).

@@ -29,13 +29,47 @@ pub struct Aerodynamics {
     pub fins: FinModel,
 }
 
-/// Aerodynamic loads in body axes about O_b, with the flow angles.
+/// Aerodynamic loads in body axes about O_b, with the flow angle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AeroLoads {
     pub force_n: Vector3<f64>,
     pub moment_n_m: Vector3<f64>,
     pub airspeed_m_s: f64,
-    pub alpha_total_rad: f64,
+    pub flow: FlowAngle,
+}
+
+/// The total angle of attack alpha_T with its cosine u/V_a and sine |v_c|/V_a.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowAngle {
+    pub alpha_rad: f64,
+    pub cos: f64,
+    pub sin: f64,
+}
+
+/// Largest |sin(alpha_T - alpha_near)| for which [`FlowAngle::new`] uses its series.
+const SERIES_RANGE: f64 = 2e-3;
+
+impl FlowAngle {
+    /// Axial flow, also the angle taken without airspeed.
+    pub const AXIAL: FlowAngle = FlowAngle { alpha_rad: 0.0, cos: 1.0, sin: 0.0 };
+
+    /// alpha_T = acos(cos) with `sin` >= 0. With the angle of a nearby flow `near` (the RK4
+    /// stages of one step) it is found without the acos: sin(alpha_T - alpha_near) =
+    /// sin cos_near - cos sin_near = z, and for |z| <= 2e-3 (with the difference's cosine
+    /// positive) asin z by its series to z^7, whose first term left out, 35/1152 z^9, is
+    /// below 2e-26: the same angle to rounding.
+    #[inline]
+    pub fn new(cos: f64, sin: f64, near: Option<&FlowAngle>) -> Self {
+        if let Some(r) = near {
+            let z = sin * r.cos - cos * r.sin;
+            if z.abs() <= SERIES_RANGE && cos * r.cos + sin * r.sin > 0.0 {
+                let z2 = z * z;
+                let asin = z * (1.0 + z2 * (1.0 / 6.0 + z2 * (3.0 / 40.0 + z2 * (5.0 / 112.0))));
+                return FlowAngle { alpha_rad: r.alpha_rad + asin, cos, sin };
+            }
+        }
+        FlowAngle { alpha_rad: cos.clamp(-1.0, 1.0).acos(), cos, sin }
+    }
 }
 
 impl Aerodynamics {
@@ -47,28 +81,44 @@ impl Aerodynamics {
         Aerodynamics { table, reference_area_m2: reference_area_m2 * area_scale, reference_length_m, fins }
     }
 
-    /// Loads for air of `density_kg_m3`, air-relative body velocity `v_air_b` and body rates `w_b`.
-    pub fn loads(&self, density_kg_m3: f64, v_air_b: &Vector3<f64>, w_b: &Vector3<f64>) -> AeroLoads {
+    /// Loads for air of `density_kg_m3`, air-relative body velocity `v_air_b` and body rates
+    /// `w_b`; `near` is the flow angle of a nearby state, if known (see [`FlowAngle::new`]).
+    #[inline]
+    pub fn loads(
+        &self,
+        density_kg_m3: f64,
+        v_air_b: &Vector3<f64>,
+        w_b: &Vector3<f64>,
+        near: Option<&FlowAngle>,
+    ) -> AeroLoads {
         let airspeed = v_air_b.norm();
         let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
-        let mut alpha = 0.0;
+        let mut flow = FlowAngle::AXIAL;
         if airspeed > MIN_AIRSPEED_M_S {
-            alpha = (v_air_b.x / airspeed).clamp(-1.0, 1.0).acos();
             // sin and cos of phi = atan2(v, w) from the cross-flow itself; without cross-flow
             // (axial flow, where C_Fz = C_My = 0) phi = 0.
             let crossflow = (v_air_b.y * v_air_b.y + v_air_b.z * v_air_b.z).sqrt();
-            let (s, c) = if crossflow > 0.0 { (v_air_b.y / crossflow, v_air_b.z / crossflow) } else { (0.0, 1.0) };
-            let [cx, cz, cm] = self.table.coefficients(alpha);
+            let per_airspeed = 1.0 / airspeed;
+            flow = FlowAngle::new(v_air_b.x * per_airspeed, crossflow * per_airspeed, near);
+            let (s, c) = if crossflow > 0.0 {
+                let per_crossflow = 1.0 / crossflow;
+                (v_air_b.y * per_crossflow, v_air_b.z * per_crossflow)
+            } else {
+                (0.0, 1.0)
+            };
+            let [cx, cz, cm] = self.table.coefficients(flow.alpha_rad);
             let qs = 0.5 * density_kg_m3 * airspeed * airspeed * self.reference_area_m2;
             force = qs * Vector3::new(cx, cz * s, cz * c);
             moment = qs * self.reference_length_m * cm * Vector3::new(0.0, c, -s);
         }
-        let r_fin = self.fins.position_m();
-        let v_fin = v_air_b + w_b.cross(&r_fin);
+        // The fins sit on the body axis at x_f: w x r_fin = (0, w_z x_f, -w_y x_f), and the
+        // moment of a force F there is (0, -x_f F_z, x_f F_y).
+        let x_f = self.fins.position_x_m;
+        let v_fin = v_air_b + Vector3::new(0.0, w_b.z * x_f, -w_b.y * x_f);
         let damping = self.fins.normal_force_n(density_kg_m3, &v_fin) - self.fins.normal_force_n(density_kg_m3, v_air_b);
         force += damping;
-        moment += r_fin.cross(&damping);
-        AeroLoads { force_n: force, moment_n_m: moment, airspeed_m_s: airspeed, alpha_total_rad: alpha }
+        moment += Vector3::new(0.0, -x_f * damping.z, x_f * damping.y);
+        AeroLoads { force_n: force, moment_n_m: moment, airspeed_m_s: airspeed, flow }
     }
 }
 
@@ -77,6 +127,7 @@ mod tests {
     use super::*;
     use crate::aero_table::SemiEmpiricalModel;
     use nalgebra::{Rotation3, Vector3};
+    use std::f64::consts::PI;
 
     fn aero() -> Aerodynamics {
         let m = SemiEmpiricalModel::default();
@@ -88,12 +139,12 @@ mod tests {
         let a = aero();
         let alpha = 12f64.to_radians();
         let v = 5.0 * Vector3::new(alpha.cos(), 0.0, alpha.sin());
-        let l = a.loads(1.2, &v, &Vector3::zeros());
+        let l = a.loads(1.2, &v, &Vector3::zeros(), None);
         let [cx, cz, cm] = a.table.coefficients(alpha);
         let q = 0.5 * 1.2 * 25.0;
         assert!((l.force_n - q * 180.0 * Vector3::new(cx, 0.0, cz)).norm() < 1e-9);
         assert!((l.moment_n_m - q * 180.0 * 34.6 * Vector3::new(0.0, cm, 0.0)).norm() < 1e-9);
-        assert!((l.alpha_total_rad - alpha).abs() < 1e-12);
+        assert!((l.flow.alpha_rad - alpha).abs() < 1e-12);
     }
 
     #[test]
@@ -102,15 +153,15 @@ mod tests {
         let a = aero();
         let v = Vector3::new(3.0, 0.4, 1.1);
         let w = Vector3::new(0.0, 0.02, -0.01);
-        let base = a.loads(1.2, &v, &w);
+        let base = a.loads(1.2, &v, &w, None);
         for deg in [30.0, 90.0, 135.0, 250.0] {
             let r = Rotation3::from_axis_angle(&Vector3::x_axis(), f64::to_radians(deg));
-            let l = a.loads(1.2, &(r * v), &(r * w));
+            let l = a.loads(1.2, &(r * v), &(r * w), None);
             assert!((l.force_n - r * base.force_n).norm() < 1e-9 * base.force_n.norm());
             assert!((l.moment_n_m - r * base.moment_n_m).norm() < 1e-9 * base.moment_n_m.norm());
         }
         // pure sideslip to starboard: the side force opposes it
-        let side = a.loads(1.2, &Vector3::new(0.0, 2.0, 0.0), &Vector3::zeros());
+        let side = a.loads(1.2, &Vector3::new(0.0, 2.0, 0.0), &Vector3::zeros(), None);
         assert!(side.force_n.y < 0.0 && side.force_n.z.abs() < 1e-12);
     }
 
@@ -119,12 +170,34 @@ mod tests {
         let a = aero();
         for w in [Vector3::new(0.0, 0.05, 0.0), Vector3::new(0.0, 0.0, -0.08), Vector3::new(0.0, -0.03, 0.02)] {
             for v in [Vector3::zeros(), Vector3::new(4.0, 0.0, 0.3)] {
-                let with = a.loads(1.2, &v, &w).moment_n_m;
-                let without = a.loads(1.2, &v, &Vector3::zeros()).moment_n_m;
+                let with = a.loads(1.2, &v, &w, None).moment_n_m;
+                let without = a.loads(1.2, &v, &Vector3::zeros(), None).moment_n_m;
                 assert!((with - without).dot(&w) < 0.0, "no damping for w = {w}, v = {v}");
             }
         }
-        assert_eq!(a.loads(1.2, &Vector3::zeros(), &Vector3::zeros()).force_n, Vector3::zeros());
+        assert_eq!(a.loads(1.2, &Vector3::zeros(), &Vector3::zeros(), None).force_n, Vector3::zeros());
+    }
+
+    #[test]
+    fn the_angle_from_a_nearby_flow_is_the_acos_to_rounding() {
+        let exact = |alpha: f64| FlowAngle::new(alpha.cos(), alpha.sin(), None);
+        let mut worst: f64 = 0.0;
+        for i in 0..=2000 {
+            let alpha0 = 0.02 + 3.1 * i as f64 / 2000.0;
+            let near = exact(alpha0);
+            for delta in [0.0, 1e-9, -2e-6, 3e-4, -1.5e-3, 1.99e-3] {
+                let (sin, cos) = (alpha0 + delta).sin_cos();
+                let (a, b) = (FlowAngle::new(cos, sin, Some(&near)), exact(alpha0 + delta));
+                // acos itself is good to 1 ulp of cos over sin alpha.
+                worst = worst.max((a.alpha_rad - b.alpha_rad).abs() * (alpha0 + delta).sin());
+            }
+        }
+        assert!(worst < 1e-15, "{worst:e}");
+        // Far, or with the flow reversed (small sine of the difference, negative cosine): acos.
+        let near = exact(1e-3);
+        for alpha in [0.5, PI - 1e-3] {
+            assert_eq!(FlowAngle::new(alpha.cos(), alpha.sin(), Some(&near)), exact(alpha));
+        }
     }
 
     #[test]
@@ -132,7 +205,7 @@ mod tests {
         let m = SemiEmpiricalModel::default();
         let b = Aerodynamics::new(AeroTable::default_table(), 180.0, 34.6, m.fins, 1.05);
         let (v, w) = (Vector3::new(3.0, 0.4, 1.1), Vector3::new(0.0, 0.02, -0.01));
-        let (l0, l1) = (aero().loads(1.2, &v, &w), b.loads(1.2, &v, &w));
+        let (l0, l1) = (aero().loads(1.2, &v, &w, None), b.loads(1.2, &v, &w, None));
         assert!((l1.force_n - 1.05 * l0.force_n).norm() < 1e-9);
         assert!((l1.moment_n_m - 1.05 * l0.moment_n_m).norm() < 1e-8);
     }

@@ -7,11 +7,16 @@
 //! value + tau * rate, so that M_R and M_R_dot stay consistent (with zero rates this is the
 //! plain zero-order hold). The cargo mass follows its release exactly; the ballonet air mass
 //! follows the altitude of the state.
+//!
+//! Cost (issue 8): what depends on the state alone (the `FlightCondition`) is evaluated once
+//! per stage and the one of the end-of-step outputs is kept for the next step's first stage;
+//! the held mass properties are formed once per distinct stage time; the mass matrix itself
+//! cannot be hoisted, as the ballonet air (state) and the held ballast rates (time) are in it.
 
 use crate::added_mass::AddedMass;
 use crate::aero_table::{AeroTable, SemiEmpiricalModel};
-use crate::aerodynamics::{AeroLoads, Aerodynamics};
-use crate::atmosphere::{isa, Air, MAX_ALTITUDE_M, MIN_ALTITUDE_M};
+use crate::aerodynamics::{AeroLoads, Aerodynamics, FlowAngle};
+use crate::atmosphere::{isa, isa_near, Air, MAX_ALTITUDE_M, MIN_ALTITUDE_M};
 use crate::ballonet::Ballonet;
 use crate::cargo::Cargo;
 use crate::mass_properties::MassProperties;
@@ -195,20 +200,90 @@ impl From<ParamError> for AirshipError {
     }
 }
 
-/// Right-hand side of the state equation and the quantities the outputs are made of.
-struct Evaluation {
-    derivative: State,
-    nu_dot: Vector6<f64>,
-    mass: MassProperties,
-    inertia_rate: Matrix3<f64>,
+/// What the state alone determines at one instant: kinematics, the air, the ballonet air and
+/// the loads that depend on no input. Evaluated once per RK4 stage; the one of the end-of-step
+/// outputs is kept for the first stage of the next step, at the same state.
+#[derive(Clone, Debug, PartialEq)]
+struct FlightCondition {
+    v: Vector3<f64>,
+    w: Vector3<f64>,
+    velocity_ned: Vector3<f64>,
+    attitude_rate: Quaternion<f64>,
     air: Air,
     air_mass_kg: f64,
-    cargo_mass_kg: f64,
+    /// (dm_air/dh) (dh/dt), the ballonet's part of M_R_dot.
+    air_mass_rate_kg_s: f64,
     gravity_b: Vector3<f64>,
+    /// Buoyancy in body axes (zero when switched off).
+    lift_b: Vector3<f64>,
     buoyancy_n: f64,
-    restoring: Vector6<f64>,
     aero: AeroLoads,
+    /// W_A,c.
     added: Vector6<f64>,
+}
+
+/// The inputs as held over one communication step (SPEC 5) with the fixed masses: within
+/// the step the held mass properties are `fixed` + tau `ballast_rate` + the cargo as released.
+struct Hold {
+    /// Structure, helium (at O_b: mass only) and the ballast at the start of the step.
+    fixed: MassProperties,
+    ballast_rate: MassProperties,
+    cargo: Cargo,
+    /// The cargo's mass properties per kg, at its attachment point.
+    cargo_per_kg: MassProperties,
+    exchange: Vector6<f64>,
+}
+
+impl Hold {
+    /// Everything held but the ballonet air, `tau` into the step.
+    #[inline]
+    fn at(&self, tau: f64) -> MassProperties {
+        self.fixed.advanced(&self.ballast_rate, tau) + self.cargo_per_kg.scaled(self.cargo.mass_after(tau))
+    }
+}
+
+/// The first non-finite component of `x` as the error at `time_s`.
+#[inline]
+fn check_finite(x: &State, time_s: f64) -> Result<(), AirshipError> {
+    // A non-finite component makes the sum non-finite, so the scan is needed only then.
+    if x.sum().is_finite() {
+        return Ok(());
+    }
+    match x.iter().position(|v| !v.is_finite()) {
+        Some(i) => Err(AirshipError::NonFiniteState { name: STATE_NAMES[i], time_s }),
+        None => Ok(()),
+    }
+}
+
+/// The mass properties of the held masses `held` with the ballonet air of `c` (at O_b).
+#[inline]
+fn with_air(held: &MassProperties, c: &FlightCondition) -> MassProperties {
+    let mut mass = *held;
+    mass.mass_kg += c.air_mass_kg;
+    mass
+}
+
+/// Gravity (at the CG) and buoyancy (at O_b) on the ship of `mass`, about O_b.
+#[inline]
+fn restoring(mass: &MassProperties, c: &FlightCondition) -> Vector6<f64> {
+    let force = mass.mass_kg * c.gravity_b + c.lift_b;
+    let moment = mass.first_moment_kg_m.cross(&c.gravity_b);
+    Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z)
+}
+
+/// The attitude of the state: its quaternion normalised (the RK4 stages' are not unit).
+#[inline]
+fn unit_attitude(x: &State) -> UnitQuaternion<f64> {
+    let q = Quaternion::new(x[3], x[4], x[5], x[6]);
+    UnitQuaternion::new_unchecked(q * (1.0 / q.norm()))
+}
+
+/// The state derivative: NED velocity, quaternion rate and nu_dot.
+#[inline]
+fn derivative(c: &FlightCondition, nu_dot: &Vector6<f64>) -> State {
+    let (n, q) = (&c.velocity_ned, &c.attitude_rate);
+    let d = nu_dot;
+    State::from([n.x, n.y, n.z, q.w, q.i, q.j, q.k, d[0], d[1], d[2], d[3], d[4], d[5]])
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -222,6 +297,10 @@ pub struct Airship {
     time_s: f64,
     inputs: AirshipInputs,
     outputs: AirshipOutputs,
+    /// The flight condition of `state`, from the last output evaluation. Not serialized:
+    /// without it the next step evaluates the same condition itself.
+    #[serde(skip)]
+    condition: Option<FlightCondition>,
 }
 
 impl Airship {
@@ -270,6 +349,7 @@ impl Airship {
             time_s: 0.0,
             inputs: AirshipInputs::default(),
             outputs: AirshipOutputs::default(),
+            condition: None,
         };
         ship.refresh_outputs().map_err(|_| ParamError {
             name: "structural_mass",
@@ -310,8 +390,12 @@ impl Airship {
     /// initialization; `step` updates them itself).
     pub fn refresh_outputs(&mut self) -> Result<(), AirshipError> {
         let x = State::from(self.state);
-        let e = self.evaluate(0.0, &x)?;
-        self.outputs = self.outputs_of(&e, &x);
+        let hold = self.hold();
+        check_finite(&x, self.time_s)?;
+        let (c, held) = (self.condition(&x, None), hold.at(0.0));
+        let nu_dot = self.acceleration(&c, &hold, &held, self.time_s)?;
+        self.outputs = self.outputs_of(&x, 0.0, &hold, &held, &c, &nu_dot);
+        self.condition = Some(c);
         Ok(())
     }
 
@@ -325,132 +409,177 @@ impl Airship {
         // The tolerance keeps 0.01 / 0.01 at one sub-step despite rounding.
         let n = ((step_s / self.params.internal_step_s) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = step_s / n as f64;
+        let hold = self.hold();
         let mut x = State::from(self.state);
-        for k in 0..n {
-            let t0 = k as f64 * h;
-            let end_time = self.time_s + t0 + h;
-            x = rk4::step(&x, h, |tau, x| self.evaluate(t0 + tau, x).map(|e| e.derivative))?;
-            if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-                return Err(AirshipError::NonFiniteState { name: STATE_NAMES[i], time_s: end_time });
+        // The first stage's condition is the one kept from the last outputs, at this state
+        // (checked finite then); the later internal steps start from a checked state.
+        x = match &self.condition {
+            Some(kept) => self.internal_step(&x, kept, &hold, 0.0, h)?,
+            None => {
+                check_finite(&x, self.time_s)?;
+                self.internal_step(&x, &self.condition(&x, None), &hold, 0.0, h)?
             }
-            let norm = x.fixed_rows::<4>(3).norm();
-            x.fixed_rows_mut::<4>(3).unscale_mut(norm);
-            let altitude_m = -x[2];
-            if !(MIN_ALTITUDE_M..=MAX_ALTITUDE_M).contains(&altitude_m) {
-                return Err(AirshipError::AltitudeOutOfRange { altitude_m, time_s: end_time });
-            }
+        };
+        for k in 1..n {
+            x = self.internal_step(&x, &self.condition(&x, None), &hold, k as f64 * h, h)?;
         }
-        let e = self.evaluate(step_s, &x)?;
-        let outputs = self.outputs_of(&e, &x);
+        let end_time = self.time_s + step_s;
+        let (c, held) = (self.condition(&x, None), hold.at(step_s));
+        let nu_dot = self.acceleration(&c, &hold, &held, end_time)?;
+        self.outputs = self.outputs_of(&x, step_s, &hold, &held, &c, &nu_dot);
+        self.condition = Some(c);
         self.state = x.into();
         self.cargo.advance(step_s);
         self.time_s += step_s;
-        self.outputs = outputs;
         Ok(())
     }
 
-    fn structure(&self) -> MassProperties {
+    /// One RK4 step of `h` from `x`, whose flight condition is `first`, `t0` into the
+    /// communication step held by `hold`; the result renormalised and checked.
+    fn internal_step(
+        &self,
+        x: &State,
+        first: &FlightCondition,
+        hold: &Hold,
+        t0: f64,
+        h: f64,
+    ) -> Result<State, AirshipError> {
+        let end_time = self.time_s + t0 + h;
+        let k1 = derivative(first, &self.acceleration(first, hold, &hold.at(t0), self.time_s + t0)?);
+        // The later stages are at tau = h/2, h/2 and h, centimetres from the first state: their
+        // air and flow angle are expanded about the first's (`isa_near`, `FlowAngle::new`).
+        let (middle, end) = (hold.at(t0 + 0.5 * h), hold.at(t0 + h));
+        let mut x = rk4::step_from(x, &k1, h, |tau, x| -> Result<State, AirshipError> {
+            let time_s = self.time_s + t0 + tau;
+            check_finite(x, time_s)?;
+            let c = self.condition(x, Some(first));
+            let held = if tau < h { &middle } else { &end };
+            Ok(derivative(&c, &self.acceleration(&c, hold, held, time_s)?))
+        })?;
+        check_finite(&x, end_time)?;
+        let per_norm = 1.0 / x.fixed_rows::<4>(3).norm();
+        x.fixed_rows_mut::<4>(3).scale_mut(per_norm);
+        let altitude_m = -x[2];
+        if !(MIN_ALTITUDE_M..=MAX_ALTITUDE_M).contains(&altitude_m) {
+            return Err(AirshipError::AltitudeOutOfRange { altitude_m, time_s: end_time });
+        }
+        Ok(x)
+    }
+
+    /// The inputs held over the step about to be taken.
+    fn hold(&self) -> Hold {
         let p = &self.params;
         let [ixx, iyy, izz] = p.structure_inertia_kg_m2;
-        MassProperties::body(
+        let structure = MassProperties::body(
             p.structural_mass_kg,
             Vector3::new(p.structure_cg_x_m, 0.0, p.structure_cg_z_m),
             Matrix3::from_diagonal(&Vector3::new(ixx, iyy * p.pitch_inertia_scale, izz)),
-        )
+        );
+        let mut fixed = structure + self.inputs.ballast();
+        fixed.mass_kg += self.ballonet.helium_mass_kg;
+        Hold {
+            fixed,
+            ballast_rate: self.inputs.ballast_rate(),
+            cargo: self.cargo,
+            cargo_per_kg: self.cargo.mass_properties(1.0),
+            exchange: self.inputs.exchange_wrench(),
+        }
     }
 
-    /// The state equation at `tau` after the start of the communication step.
-    fn evaluate(&self, tau: f64, x: &State) -> Result<Evaluation, AirshipError> {
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(AirshipError::NonFiniteState { name: STATE_NAMES[i], time_s: self.time_s + tau });
-        }
+    /// The flight condition of the finite state `x`. With the condition `near` of a nearby
+    /// state, the atmosphere and the flow angle are expanded about it.
+    #[inline]
+    fn condition(&self, x: &State, near: Option<&FlightCondition>) -> FlightCondition {
         let p = &self.params;
-        let attitude = UnitQuaternion::from_quaternion(Quaternion::new(x[3], x[4], x[5], x[6]));
+        let attitude = unit_attitude(x);
+        let rotation = attitude.to_rotation_matrix();
         let v = Vector3::new(x[7], x[8], x[9]);
         let w = Vector3::new(x[10], x[11], x[12]);
-        let velocity_ned = attitude * v;
-        let air = isa(-x[2]);
-
-        // Mass bookkeeping: gas at O_b, cargo as released, ballast held with its rate.
+        let velocity_ned = rotation * v;
+        let air = match near {
+            Some(near) => isa_near(&near.air, -x[2]),
+            None => isa(-x[2]),
+        };
         let (air_mass_kg, air_mass_gradient) = self.ballonet.air_mass_kg(&air);
-        let gas = MassProperties::point(self.ballonet.helium_mass_kg + air_mass_kg, Vector3::zeros());
-        let gas_rate = MassProperties::point(-air_mass_gradient * velocity_ned.z, Vector3::zeros());
-        let cargo_mass_kg = self.cargo.mass_after(tau);
-        let ballast_rate = self.inputs.ballast_rate();
-        let ballast = self.inputs.ballast().advanced(&ballast_rate, tau);
-        let mass = self.structure() + self.cargo.mass_properties(cargo_mass_kg) + gas + ballast;
-        // The cargo leaves with its own momentum and is not part of M_R_dot (see `cargo`).
-        let m_r_rate = gas_rate + ballast_rate;
-        let inertia_rate = ballast_rate.inertia_kg_m2
-            + self.cargo.mass_properties(self.cargo.mass_rate_after(tau)).inertia_kg_m2;
-
-        let down_b = down_in_body(&attitude);
+        let down_b = down_in_body(&rotation);
         let gravity_b = if p.gravity_enabled { GRAVITY_M_S2 * down_b } else { Vector3::zeros() };
         let buoyancy_n = self.ballonet.displaced_air_mass_kg(&air) * GRAVITY_M_S2;
         let lift_b = if p.buoyancy_enabled { -buoyancy_n * down_b } else { Vector3::zeros() };
-        let restoring_force = mass.mass_kg * gravity_b + lift_b;
-        let restoring_moment = mass.first_moment_kg_m.cross(&gravity_b);
-        let restoring = Vector6::new(
-            restoring_force.x,
-            restoring_force.y,
-            restoring_force.z,
-            restoring_moment.x,
-            restoring_moment.y,
-            restoring_moment.z,
-        );
-        let wind_b = attitude.inverse_transform_vector(&Vector3::from(p.wind_ned_m_s));
+        let wind_b = if p.wind_ned_m_s == [0.0; 3] {
+            Vector3::zeros()
+        } else {
+            rotation.inverse_transform_vector(&Vector3::from(p.wind_ned_m_s))
+        };
         let aero = if p.aerodynamics_enabled {
-            self.aero.loads(air.density_kg_m3, &(v - wind_b), &w)
+            self.aero.loads(air.density_kg_m3, &(v - wind_b), &w, near.map(|c| &c.aero.flow))
         } else {
             AeroLoads {
                 force_n: Vector3::zeros(),
                 moment_n_m: Vector3::zeros(),
                 airspeed_m_s: (v - wind_b).norm(),
-                alpha_total_rad: 0.0,
+                flow: FlowAngle::AXIAL,
             }
         };
-        let added = self.added_mass.convective_wrench(&v, &w, &wind_b);
-        let (fa, ma) = (aero.force_n, aero.moment_n_m);
-        let wrench = restoring
-            + Vector6::new(fa.x, fa.y, fa.z, ma.x, ma.y, ma.z)
-            + added
-            + self.inputs.exchange_wrench();
-
-        let nu = Vector6::new(v.x, v.y, v.z, w.x, w.y, w.z);
-        let nu_dot = acceleration_of(&mass, &self.added_mass, &m_r_rate, &nu, &wrench)
-            .ok_or(AirshipError::MassMatrixNotPositiveDefinite { time_s: self.time_s + tau })?;
-        let q_dot = quaternion_rate(attitude.quaternion(), &w);
-        let mut derivative = State::zeros();
-        derivative.fixed_rows_mut::<3>(0).copy_from(&velocity_ned);
-        derivative.fixed_rows_mut::<4>(3).copy_from(&nalgebra::Vector4::new(q_dot.w, q_dot.i, q_dot.j, q_dot.k));
-        derivative.fixed_rows_mut::<6>(7).copy_from(&nu_dot);
-        Ok(Evaluation {
-            derivative,
-            nu_dot,
-            mass,
-            inertia_rate,
+        FlightCondition {
+            v,
+            w,
+            velocity_ned,
+            attitude_rate: quaternion_rate(attitude.quaternion(), &w),
             air,
             air_mass_kg,
-            cargo_mass_kg,
+            air_mass_rate_kg_s: -air_mass_gradient * velocity_ned.z,
             gravity_b,
+            lift_b,
             buoyancy_n,
-            restoring,
             aero,
-            added,
-        })
+            added: self.added_mass.convective_wrench(&v, &w, &wind_b),
+        }
     }
 
-    fn outputs_of(&self, e: &Evaluation, x: &State) -> AirshipOutputs {
-        let attitude = UnitQuaternion::from_quaternion(Quaternion::new(x[3], x[4], x[5], x[6]));
-        let v = Vector3::new(x[7], x[8], x[9]);
-        let w = Vector3::new(x[10], x[11], x[12]);
-        let velocity_ned = attitude * v;
-        let (roll, pitch, yaw) = euler_angles(&attitude);
-        let v_dot = e.nu_dot.fixed_rows::<3>(0).into_owned();
-        let w_dot = e.nu_dot.fixed_rows::<3>(3).into_owned();
+    /// nu_dot from eq. 3 in the flight condition `c` with the held mass properties `held`
+    /// (all but the ballonet air), at `time_s` (for errors).
+    #[inline]
+    fn acceleration(
+        &self,
+        c: &FlightCondition,
+        hold: &Hold,
+        held: &MassProperties,
+        time_s: f64,
+    ) -> Result<Vector6<f64>, AirshipError> {
+        let mass = with_air(held, c);
+        // The cargo leaves with its own momentum and is not part of M_R_dot (see `cargo`).
+        let mut m_r_rate = hold.ballast_rate;
+        m_r_rate.mass_kg += c.air_mass_rate_kg_s;
+        let (fa, ma) = (c.aero.force_n, c.aero.moment_n_m);
+        let wrench = restoring(&mass, c) + Vector6::new(fa.x, fa.y, fa.z, ma.x, ma.y, ma.z) + c.added + hold.exchange;
+        let nu = Vector6::new(c.v.x, c.v.y, c.v.z, c.w.x, c.w.y, c.w.z);
+        acceleration_of(&mass, &self.added_mass, &m_r_rate, &nu, &wrench)
+            .ok_or(AirshipError::MassMatrixNotPositiveDefinite { time_s })
+    }
+
+    /// The outputs at the state `x`, `tau` into the step held by `hold` (`held` there), from
+    /// its flight condition and acceleration.
+    fn outputs_of(
+        &self,
+        x: &State,
+        tau: f64,
+        hold: &Hold,
+        held: &MassProperties,
+        c: &FlightCondition,
+        nu_dot: &Vector6<f64>,
+    ) -> AirshipOutputs {
+        let (roll, pitch, yaw) = euler_angles(&unit_attitude(x));
+        let (v, w) = (c.v, c.w);
+        let v_dot = nu_dot.fixed_rows::<3>(0).into_owned();
+        let w_dot = nu_dot.fixed_rows::<3>(3).into_owned();
+        let mass = with_air(held, c);
+        let restoring = restoring(&mass, c);
         let r_c = self.cargo.position();
         let accel_cargo = v_dot + w_dot.cross(&r_c) + w.cross(&(v + w.cross(&r_c)));
-        let j = &e.mass.inertia_kg_m2;
+        let cargo_mass_kg = self.cargo.mass_after(tau);
+        let inertia_yy_rate = hold.ballast_rate.inertia_kg_m2[(1, 1)]
+            + hold.cargo_per_kg.scaled(self.cargo.mass_rate_after(tau)).inertia_kg_m2[(1, 1)];
+        let j = &mass.inertia_kg_m2;
         let arr = |a: Vector3<f64>| [a.x, a.y, a.z];
         AirshipOutputs {
             position_ned_m: [x[0], x[1], x[2]],
@@ -458,29 +587,29 @@ impl Airship {
             euler_rad: [roll, pitch, yaw],
             velocity_body_m_s: arr(v),
             rates_body_rad_s: arr(w),
-            velocity_ned_m_s: arr(velocity_ned),
-            vertical_speed_m_s: -velocity_ned.z,
+            velocity_ned_m_s: arr(c.velocity_ned),
+            vertical_speed_m_s: -c.velocity_ned.z,
             acceleration_body_m_s2: arr(v_dot),
             angular_acceleration_rad_s2: arr(w_dot),
-            total_mass_kg: e.mass.mass_kg,
-            cg_m: arr(e.mass.cg_m()),
+            total_mass_kg: mass.mass_kg,
+            cg_m: arr(mass.cg_m()),
             inertia_kg_m2: [j[(0, 0)], j[(1, 1)], j[(2, 2)], j[(0, 1)], j[(0, 2)], j[(1, 2)]],
-            inertia_yy_rate_kg_m2_s: e.inertia_rate[(1, 1)],
-            static_heaviness_kg: e.mass.mass_kg - self.ballonet.displaced_air_mass_kg(&e.air),
-            air_density_kg_m3: e.air.density_kg_m3,
-            air_pressure_pa: e.air.pressure_pa,
-            air_temperature_k: e.air.temperature_k,
-            ballonet_air_mass_kg: e.air_mass_kg,
-            buoyancy_n: e.buoyancy_n,
-            cargo_mass_kg: e.cargo_mass_kg,
-            cargo_connection_force_n: Cargo::load_cell_force_n(e.cargo_mass_kg, &e.gravity_b, &accel_cargo),
+            inertia_yy_rate_kg_m2_s: inertia_yy_rate,
+            static_heaviness_kg: mass.mass_kg - self.ballonet.displaced_air_mass_kg(&c.air),
+            air_density_kg_m3: c.air.density_kg_m3,
+            air_pressure_pa: c.air.pressure_pa,
+            air_temperature_k: c.air.temperature_k,
+            ballonet_air_mass_kg: c.air_mass_kg,
+            buoyancy_n: c.buoyancy_n,
+            cargo_mass_kg,
+            cargo_connection_force_n: Cargo::load_cell_force_n(cargo_mass_kg, &c.gravity_b, &accel_cargo),
             cargo_releasing: self.cargo.releasing,
-            airspeed_m_s: e.aero.airspeed_m_s,
-            alpha_total_rad: e.aero.alpha_total_rad,
-            aero_force_n: arr(e.aero.force_n),
-            aero_moment_n_m: arr(e.aero.moment_n_m),
-            restoring_moment_n_m: [e.restoring[3], e.restoring[4], e.restoring[5]],
-            added_mass_moment_n_m: [e.added[3], e.added[4], e.added[5]],
+            airspeed_m_s: c.aero.airspeed_m_s,
+            alpha_total_rad: c.aero.flow.alpha_rad,
+            aero_force_n: arr(c.aero.force_n),
+            aero_moment_n_m: arr(c.aero.moment_n_m),
+            restoring_moment_n_m: [restoring[3], restoring[4], restoring[5]],
+            added_mass_moment_n_m: [c.added[3], c.added[4], c.added[5]],
         }
     }
 }

@@ -27,11 +27,11 @@ pub struct Air {
 impl Air {
     /// Density of a gas at the ambient temperature and pressure + `overpressure_pa`, and its
     /// altitude derivative (the ballonet air of SPEC 5 uses +200 Pa).
+    #[inline]
     pub fn gas_density(&self, overpressure_pa: f64) -> (f64, f64) {
-        let rt = R_AIR_J_KG_K * self.temperature_k;
-        let density = (self.pressure_pa + overpressure_pa) / rt;
-        let gradient = self.pressure_gradient_pa_m / rt
-            - density * self.temperature_gradient_k_m / self.temperature_k;
+        let per_rt = 1.0 / (R_AIR_J_KG_K * self.temperature_k);
+        let density = (self.pressure_pa + overpressure_pa) * per_rt;
+        let gradient = (self.pressure_gradient_pa_m - density * R_AIR_J_KG_K * self.temperature_gradient_k_m) * per_rt;
         (density, gradient)
     }
 
@@ -41,11 +41,47 @@ impl Air {
     }
 }
 
+/// g / (R L): the exponent of the troposphere's pressure law.
+const PRESSURE_EXPONENT: f64 = GRAVITY_M_S2 / (R_AIR_J_KG_K * LAPSE_RATE_K_M);
+
 /// ISA troposphere: T = 288.15 - 0.0065 h, p = 101325 (T/288.15)^(g/(R 0.0065)), rho = p/(R T).
 pub fn isa(altitude_m: f64) -> Air {
-    let temperature_k = SEA_LEVEL_TEMPERATURE_K - LAPSE_RATE_K_M * altitude_m;
-    let exponent = GRAVITY_M_S2 / (R_AIR_J_KG_K * LAPSE_RATE_K_M);
-    let pressure_pa = SEA_LEVEL_PRESSURE_PA * (temperature_k / SEA_LEVEL_TEMPERATURE_K).powf(exponent);
+    let temperature_k = temperature_at(altitude_m);
+    let pressure_pa = SEA_LEVEL_PRESSURE_PA * (temperature_k / SEA_LEVEL_TEMPERATURE_K).powf(PRESSURE_EXPONENT);
+    air_at(temperature_k, pressure_pa)
+}
+
+/// Largest |T/T_ref - 1| for which [`isa_near`] uses its series: 4.4 m of altitude.
+const SERIES_RANGE: f64 = 1e-4;
+
+/// [`isa`] at `altitude_m` from the air `reference` of a nearby altitude, without the power
+/// function: p = p_ref (1 + d)^n with d = T/T_ref - 1 and the binomial series to d^4. Within
+/// |d| <= 1e-4 the first term left out, C(n, 5) d^5 = 1.7 d^5, is below 2e-20, so this is
+/// `isa` to rounding (the RK4 stages of one internal step are centimetres apart); farther
+/// away it is `isa` itself.
+#[inline]
+pub fn isa_near(reference: &Air, altitude_m: f64) -> Air {
+    const N: f64 = PRESSURE_EXPONENT;
+    const C2: f64 = (N - 1.0) / 2.0;
+    const C3: f64 = (N - 2.0) / 3.0;
+    const C4: f64 = (N - 3.0) / 4.0;
+    let temperature_k = temperature_at(altitude_m);
+    let d = (temperature_k - reference.temperature_k) / reference.temperature_k;
+    if d.abs() > SERIES_RANGE {
+        return isa(altitude_m);
+    }
+    let power = 1.0 + N * d * (1.0 + C2 * d * (1.0 + C3 * d * (1.0 + C4 * d)));
+    air_at(temperature_k, reference.pressure_pa * power)
+}
+
+#[inline]
+fn temperature_at(altitude_m: f64) -> f64 {
+    SEA_LEVEL_TEMPERATURE_K - LAPSE_RATE_K_M * altitude_m
+}
+
+/// The ISA air of temperature and pressure: density from the gas law, hydrostatic pressure gradient.
+#[inline]
+fn air_at(temperature_k: f64, pressure_pa: f64) -> Air {
     let density_kg_m3 = pressure_pa / (R_AIR_J_KG_K * temperature_k);
     Air {
         temperature_k,
@@ -80,6 +116,21 @@ mod tests {
             let rb = |x: &Air| x.gas_density(200.0).0;
             let drb = (rb(&b) - rb(&a)) / (2.0 * d);
             assert!((drb - air.gas_density(200.0).1).abs() < 1e-6 * drb.abs());
+        }
+    }
+
+    #[test]
+    fn near_a_reference_it_is_the_isa_to_rounding() {
+        let relative = |a: f64, b: f64| ((a - b) / b).abs();
+        for h0 in [-900.0, 0.0, 50.0, 167.0, 5000.0, 10_900.0] {
+            let reference = isa(h0);
+            // From micrometres to the edge of the series range (4.4 m) and beyond it.
+            for dh in [0.0, 1e-6, -3e-4, 0.02, -0.05, 1.0, -4.3, 4.5, 100.0, -250.0] {
+                let (near, exact) = (isa_near(&reference, h0 + dh), isa(h0 + dh));
+                assert_eq!(near.temperature_k, exact.temperature_k);
+                assert!(relative(near.pressure_pa, exact.pressure_pa) < 2e-15, "p at {h0} + {dh}");
+                assert!(relative(near.density_kg_m3, exact.density_kg_m3) < 2e-15, "rho at {h0} + {dh}");
+            }
         }
     }
 }

@@ -41,6 +41,7 @@ impl Ballonet {
     }
 
     /// Ballonet air mass m_air and its altitude derivative (kg, kg/m).
+    #[inline]
     pub fn air_mass_kg(&self, air: &Air) -> (f64, f64) {
         let (rho_b, gradient) = air.gas_density(self.overpressure_pa);
         (rho_b * self.ballonet_volume_m3, gradient * self.ballonet_volume_m3)
@@ -52,6 +53,7 @@ impl Ballonet {
     }
 
     /// Mass of the displaced air rho V (kg); the buoyancy is this times g, upward at O_b.
+    #[inline]
     pub fn displaced_air_mass_kg(&self, air: &Air) -> f64 {
         air.density_kg_m3 * self.envelope_volume_m3
     }

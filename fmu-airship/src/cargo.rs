@@ -25,6 +25,7 @@ impl Cargo {
     }
 
     /// Remaining mass `dt` from now.
+    #[inline]
     pub fn mass_after(&self, dt: f64) -> f64 {
         if self.releasing {
             (self.mass_kg - self.release_rate_kg_s * dt).max(0.0)
@@ -46,10 +47,12 @@ impl Cargo {
         self.mass_kg = self.mass_after(dt);
     }
 
+    #[inline]
     pub fn position(&self) -> Vector3<f64> {
         Vector3::from(self.position_m)
     }
 
+    #[inline]
     pub fn mass_properties(&self, mass_kg: f64) -> MassProperties {
         MassProperties::point(mass_kg, self.position())
     }

@@ -28,6 +28,8 @@ pub mod cargo;
 pub mod fmu;
 pub mod mass_properties;
 pub mod params;
+#[cfg(test)]
+mod recorded_trajectory;
 pub mod rigid_body;
 pub mod rk4;
 pub mod spd_solve;

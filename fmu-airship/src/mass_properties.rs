@@ -27,6 +27,7 @@ pub struct MassProperties {
 impl MassProperties {
     /// A point mass at `position_m`: inertia m (|r|^2 I - r r^T) = -m S(r)^2 (written in the
     /// first form, which is exactly symmetric in floating point).
+    #[inline]
     pub fn point(mass_kg: f64, position_m: Vector3<f64>) -> Self {
         let r = position_m;
         MassProperties {
@@ -44,11 +45,13 @@ impl MassProperties {
     }
 
     /// r_G = s / m.
+    #[inline]
     pub fn cg_m(&self) -> Vector3<f64> {
         self.first_moment_kg_m / self.mass_kg
     }
 
     /// Values `dt` later when these are the values and `rate` their derivative.
+    #[inline]
     pub fn advanced(&self, rate: &MassProperties, dt: f64) -> Self {
         MassProperties {
             mass_kg: self.mass_kg + dt * rate.mass_kg,
@@ -57,8 +60,19 @@ impl MassProperties {
         }
     }
 
+    /// The properties of `factor` times the mass (for a point mass: the same point).
+    #[inline]
+    pub fn scaled(&self, factor: f64) -> Self {
+        MassProperties {
+            mass_kg: factor * self.mass_kg,
+            first_moment_kg_m: factor * self.first_moment_kg_m,
+            inertia_kg_m2: factor * self.inertia_kg_m2,
+        }
+    }
+
     /// M_R [v; w] = [m v - s x w; s x v + I_O w]: [`MassProperties::spatial_matrix`] applied
     /// without forming it (for the rates, M_R_dot [v; w]).
+    #[inline]
     pub fn times(&self, v: &Vector3<f64>, w: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
         let s = &self.first_moment_kg_m;
         (self.mass_kg * v - s.cross(w), s.cross(v) + self.inertia_kg_m2 * w)
@@ -89,6 +103,7 @@ impl MassProperties {
 
 impl Add for MassProperties {
     type Output = MassProperties;
+    #[inline]
     fn add(self, o: MassProperties) -> MassProperties {
         MassProperties {
             mass_kg: self.mass_kg + o.mass_kg,

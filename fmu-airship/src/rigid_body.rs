@@ -7,7 +7,7 @@
 //! added-mass wrench W_A,c). The attitude is a unit quaternion body -> NED,
 //! A_bg = Rz(psi) Ry(theta) Rx(phi) (SPEC 4); Euler angles are derived for output only.
 
-use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Quaternion, Rotation3, UnitQuaternion, Vector3, Vector6};
 
 use crate::added_mass::AddedMass;
 use crate::mass_properties::MassProperties;
@@ -32,6 +32,7 @@ pub fn coriolis_matrix(m_r: &Matrix6<f64>, nu: &Vector6<f64>) -> Matrix6<f64> {
 
 /// C_R(nu) nu without forming C: with the impulse [p; h] = M_R nu it is
 /// (w x p, v x p + w x h), the rate of the impulse seen in the rotating body frame.
+#[inline]
 pub fn coriolis_wrench(
     p: &Vector3<f64>,
     h: &Vector3<f64>,
@@ -44,6 +45,7 @@ pub fn coriolis_wrench(
 /// nu_dot from eq. 3 with M_R and M_R_dot given by the mass properties they are made of
 /// (`mass`, and `rate` the same linear map of the rates) and the diagonal added mass, or
 /// `None` when M_R + M_A is not positive definite. No 6x6 matrix is formed.
+#[inline]
 pub fn acceleration_of(
     mass: &MassProperties,
     added: &AddedMass,
@@ -59,7 +61,10 @@ pub fn acceleration_of(
     let moment = wrench.fixed_rows::<3>(3) - coriolis_moment - rate_moment;
     let [t1, t2, t3] = added.translation_kg;
     let a = Vector3::new(mass.mass_kg + t1, mass.mass_kg + t2, mass.mass_kg + t3);
-    let j = mass.inertia_kg_m2 + Matrix3::from_diagonal(&Vector3::from(added.rotation_kg_m2));
+    let mut j = mass.inertia_kg_m2;
+    for (k, i_add) in added.rotation_kg_m2.into_iter().enumerate() {
+        j[(k, k)] += i_add;
+    }
     let rhs = Vector6::new(force.x, force.y, force.z, moment.x, moment.y, moment.z);
     solve_mass_matrix(&a, &mass.first_moment_kg_m, &j, &rhs)
 }
@@ -82,8 +87,11 @@ pub fn acceleration(
 }
 
 /// q_dot = 1/2 q (x) (0, w_b) for the body -> NED quaternion.
+#[inline]
 pub fn quaternion_rate(q: &Quaternion<f64>, w_b: &Vector3<f64>) -> Quaternion<f64> {
-    q * Quaternion::from_imag(*w_b) * 0.5
+    // The product with the pure quaternion (0, w): (-q_v . w, q_w w + q_v x w).
+    let q_v = q.imag();
+    Quaternion::from_parts(-0.5 * q_v.dot(w_b), 0.5 * (q.w * w_b + q_v.cross(w_b)))
 }
 
 /// Attitude from yaw-pitch-roll: Rz(psi) Ry(theta) Rx(phi).
@@ -91,14 +99,26 @@ pub fn attitude_from_euler(roll_rad: f64, pitch_rad: f64, yaw_rad: f64) -> UnitQ
     UnitQuaternion::from_euler_angles(roll_rad, pitch_rad, yaw_rad)
 }
 
-/// (roll, pitch, yaw) of an attitude.
+/// (roll, pitch, yaw) of an attitude. From A_bg = Rz Ry Rx: pitch = -asin(a_31),
+/// roll = atan2(a_32, a_33), yaw = atan2(a_21, a_11) (the pairs are cos(pitch) times the
+/// sine and cosine, and cos(pitch) > 0 drops out of atan2: nalgebra's angles without its
+/// cos and four divisions). At pitch = +-90 deg, where roll and yaw are one angle, nalgebra's
+/// (yaw = 0).
 pub fn euler_angles(q: &UnitQuaternion<f64>) -> (f64, f64, f64) {
-    q.euler_angles()
+    let a = q.to_rotation_matrix().into_inner();
+    if a[(2, 0)].abs() < 1.0 {
+        (a[(2, 1)].atan2(a[(2, 2)]), -a[(2, 0)].asin(), a[(1, 0)].atan2(a[(0, 0)]))
+    } else {
+        q.euler_angles()
+    }
 }
 
-/// Body-axis components of the NED unit vector "down".
-pub fn down_in_body(q: &UnitQuaternion<f64>) -> Vector3<f64> {
-    q.inverse_transform_vector(&Vector3::z())
+/// Body-axis components of the NED unit vector "down" for the body -> NED `rotation`: its
+/// third row.
+#[inline]
+pub fn down_in_body(rotation: &Rotation3<f64>) -> Vector3<f64> {
+    let r = rotation.matrix();
+    Vector3::new(r[(2, 0)], r[(2, 1)], r[(2, 2)])
 }
 
 /// Inertia tensor from its six independent components [xx, yy, zz, xy, xz, yz].

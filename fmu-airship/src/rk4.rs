@@ -9,6 +9,17 @@ pub fn step<const N: usize, E>(
     mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
 ) -> Result<SVector<f64, N>, E> {
     let k1 = f(0.0, x)?;
+    step_from(x, &k1, h, f)
+}
+
+/// [`step`] with its first stage k1 = f(0, x) already evaluated (the plant evaluates it with
+/// the state-dependent part kept from the previous step's output evaluation).
+pub fn step_from<const N: usize, E>(
+    x: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+    mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+) -> Result<SVector<f64, N>, E> {
     let k2 = f(0.5 * h, &(x + k1 * (0.5 * h)))?;
     let k3 = f(0.5 * h, &(x + k2 * (0.5 * h)))?;
     let k4 = f(h, &(x + k3 * h))?;

@@ -19,6 +19,7 @@ use nalgebra::{Matrix3, Vector3, Vector6};
 
 /// x with M x = b for M = [[diag(a), -S(s)], [S(s), j]] (lower triangle of the symmetric
 /// `j` read), or `None` when M is not positive definite (or not finite).
+#[inline]
 pub fn solve_mass_matrix(a: &Vector3<f64>, s: &Vector3<f64>, j: &Matrix3<f64>, b: &Vector6<f64>) -> Option<Vector6<f64>> {
     if !(a.x > 0.0 && a.y > 0.0 && a.z > 0.0) {
         return None;

@@ -19,9 +19,8 @@ pub enum EndCondition {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct CubicSpline {
     x: Vec<f64>,
-    y: Vec<f64>,
-    /// Second derivatives at the knots.
-    m: Vec<f64>,
+    /// Per interval i, [a, b, c, d] of the cubic a + b t + c t^2 + d t^3 in t = x - x_i.
+    cubics: Vec<[f64; 4]>,
     /// (n - 1) / (x_last - x_first): where the interval search starts.
     knots_per_unit: f64,
 }
@@ -59,41 +58,63 @@ impl CubicSpline {
         for i in (0..n - 1).rev() {
             m[i] = (d[i] - c[i] * m[i + 1]) / b[i];
         }
+        // The cubic of each interval from its end values and curvatures, in powers of t (an
+        // evaluation is then three multiply-adds and no division).
+        let cubics = (0..n - 1)
+            .map(|i| {
+                let (y0, m0, m1) = (y[i], m[i], m[i + 1]);
+                [y0, slope[i] - h[i] * (2.0 * m0 + m1) / 6.0, m0 / 2.0, (m1 - m0) / (6.0 * h[i])]
+            })
+            .collect();
         let knots_per_unit = (n - 1) as f64 / (x[n - 1] - x[0]);
-        CubicSpline { x: x.to_vec(), y: y.to_vec(), m, knots_per_unit }
+        CubicSpline { x: x.to_vec(), cubics, knots_per_unit }
     }
 
     /// Value at `x`, clamped to the knot range. No allocation.
+    #[inline]
     pub fn eval(&self, x: f64) -> f64 {
-        self.eval_in(self.interval(x))
+        self.eval_at(&self.locate(x))
+    }
+
+    /// Where `x` (clamped to the knot range) lies, for [`CubicSpline::eval_at`] of every
+    /// spline on these knots: the table's three coefficients share one search.
+    #[inline]
+    pub fn locate(&self, x: f64) -> KnotPoint {
+        let (interval, x) = self.interval(x);
+        KnotPoint { interval, t: x - self.x[interval] }
+    }
+
+    /// Value at the point found by [`CubicSpline::locate`] of a spline on the same knots.
+    #[inline]
+    pub fn eval_at(&self, p: &KnotPoint) -> f64 {
+        let [a, b, c, d] = self.cubics[p.interval];
+        a + p.t * (b + p.t * (c + p.t * d))
     }
 
     /// `x` clamped to the knot range and the index i of its interval [x_i, x_(i+1)] (the
-    /// last one for the last knot), for [`CubicSpline::eval_in`] of every spline on these
-    /// knots. The search starts where a uniform grid would have `x` and walks to the
-    /// interval, so it is exact on any grid and a step or two on the tables' uniform ones.
-    pub fn interval(&self, x: f64) -> (usize, f64) {
-        let n = self.x.len();
-        let x = x.clamp(self.x[0], self.x[n - 1]);
-        // The number of knots <= x (slice::partition_point), from the guess.
-        let mut below = (((x - self.x[0]) * self.knots_per_unit) as usize + 1).min(n);
-        while below < n && self.x[below] <= x {
-            below += 1;
+    /// last one for the last knot). The search starts where a uniform grid would have `x`
+    /// and walks to the interval, so it is exact on any grid and a step or two on the
+    /// tables' uniform ones.
+    #[inline]
+    fn interval(&self, x: f64) -> (usize, f64) {
+        let last = self.x.len() - 2;
+        let x = x.clamp(self.x[0], self.x[last + 1]);
+        let mut i = (((x - self.x[0]) * self.knots_per_unit) as usize).min(last);
+        while i > 0 && self.x[i] > x {
+            i -= 1;
         }
-        while below > 0 && self.x[below - 1] > x {
-            below -= 1;
+        while i < last && self.x[i + 1] <= x {
+            i += 1;
         }
-        (below.clamp(1, n - 1) - 1, x)
+        (i, x)
     }
+}
 
-    /// Value in the interval found by [`CubicSpline::interval`] on the same knots.
-    pub fn eval_in(&self, (i, x): (usize, f64)) -> f64 {
-        let h = self.x[i + 1] - self.x[i];
-        let (t1, t0) = ((x - self.x[i]) / h, (self.x[i + 1] - x) / h);
-        t0 * self.y[i]
-            + t1 * self.y[i + 1]
-            + h * h / 6.0 * ((t0 * t0 * t0 - t0) * self.m[i] + (t1 * t1 * t1 - t1) * self.m[i + 1])
-    }
+/// A point on a spline's knots: its interval i and t = x - x_i.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KnotPoint {
+    interval: usize,
+    t: f64,
 }
 
 #[cfg(test)]
