@@ -8,12 +8,12 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::chart::{self, Chart, Stroke};
 use crate::bundle::SYSTEMS;
 use crate::fmi::{Fmu, Start};
 use crate::master::{Options, Simulation};
 use crate::metrics::{Acceptance, CLIMB_PHASE};
 use crate::mission::{self, Flight};
+use crate::plot::{Chart, Stroke, GREY};
 use crate::ssp::{ParameterValue, SspPackage};
 
 /// Seconds between recorded rows: the paper's 10 Hz log.
@@ -252,19 +252,45 @@ pub fn seconds(value: Option<f64>) -> String {
 /// One row per outcome: the case, its Table 6 metrics and times, the `extra` columns
 /// (name, value per outcome) and the rerun command.
 pub fn write_outcomes_csv(path: &Path, outcomes: &[Outcome], extra: &[(&str, Vec<f64>)]) -> Result<()> {
-    let mut w = csv::Writer::from_path(path).with_context(|| format!("creating {}", path.display()))?;
-    let mut header = vec![
-        "case", "controller", "parameters", "seed", "stream", "pass", "altitude_error_m", "pitch_rms_deg",
-        "saturation_fraction", "residual_p95", "residual_max", "residual_max_time_s", "climb_start_s",
-        "settling_after_climb_s", "terminal_pitch_deg", "terminal_altitude_m", "max_abs_pitch_deg",
-        "max_abs_altitude_m", "final_ballast_kg", "failures",
-    ];
-    header.extend(extra.iter().map(|(name, _)| *name));
-    header.push("command");
-    w.write_record(&header)?;
-    let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+    let names: Vec<&str> = extra.iter().map(|(name, _)| *name).collect();
+    let mut w = OutcomesCsv::create(path, &names)?;
     for (k, o) in outcomes.iter().enumerate() {
+        let values: Vec<f64> = extra.iter().map(|(_, values)| values[k]).collect();
+        w.push(o, &values)?;
+    }
+    w.finish()
+}
+
+/// The rows of [`write_outcomes_csv`] written one outcome at a time, so that a large
+/// ensemble need not hold its outcomes.
+pub struct OutcomesCsv {
+    writer: csv::Writer<std::fs::File>,
+    extra: usize,
+}
+
+impl OutcomesCsv {
+    /// Creates the file and writes the header with the `extra` column names.
+    pub fn create(path: &Path, extra: &[&str]) -> Result<OutcomesCsv> {
+        let mut writer = csv::Writer::from_path(path).with_context(|| format!("creating {}", path.display()))?;
+        let mut header = vec![
+            "case", "controller", "parameters", "seed", "stream", "pass", "altitude_error_m", "pitch_rms_deg",
+            "saturation_fraction", "residual_p95", "residual_max", "residual_max_time_s", "climb_start_s",
+            "settling_after_climb_s", "terminal_pitch_deg", "terminal_altitude_m", "max_abs_pitch_deg",
+            "max_abs_altitude_m", "final_ballast_kg", "failures",
+        ];
+        header.extend(extra);
+        header.push("command");
+        writer.write_record(&header)?;
+        Ok(OutcomesCsv { writer, extra: extra.len() })
+    }
+
+    /// One row: `o` with the values of the extra columns.
+    pub fn push(&mut self, o: &Outcome, extra: &[f64]) -> Result<()> {
+        if extra.len() != self.extra {
+            bail!("case {}: {} extra values for {} extra columns", o.case.id, extra.len(), self.extra);
+        }
         let a = &o.acceptance;
+        let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
         let mut failures = a.failures.clone();
         failures.extend(o.failure.clone());
         let mut row = vec![
@@ -289,12 +315,16 @@ pub fn write_outcomes_csv(path: &Path, outcomes: &[Outcome], extra: &[(&str, Vec
             a.final_ballast_kg.to_string(),
             failures.join("; "),
         ];
-        row.extend(extra.iter().map(|(_, values)| values[k].to_string()));
+        row.extend(extra.iter().map(|v| v.to_string()));
         row.push(o.command.clone());
-        w.write_record(&row)?;
+        self.writer.write_record(&row)?;
+        Ok(())
     }
-    w.flush()?;
-    Ok(())
+
+    pub fn finish(mut self) -> Result<()> {
+        self.writer.flush()?;
+        Ok(())
+    }
 }
 
 /// Kept time series of several flights side by side: `time`, then `<case>:<column>` for
@@ -343,8 +373,8 @@ pub fn phase_starts(flight: &Flight) -> Vec<(i32, f64)> {
 /// the flight resumption (phase 4, CLIMB).
 pub fn mark_phases(chart: Chart, starts: &[(i32, f64)]) -> Chart {
     starts.iter().fold(chart, |chart, &(phase, t)| match phase {
-        2 => chart.reference("cargo transfer", t, false, chart::GREY, Stroke::Dashed),
-        4 => chart.event("flight resumption", t, chart::GREY),
+        2 => chart.reference("cargo transfer", t, false, GREY, Stroke::Dashed),
+        4 => chart.event("flight resumption", t, GREY),
         _ => chart,
     })
 }

@@ -6,11 +6,11 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::chart::{viridis, Chart, Shape, Sheet, Stroke, BLUE, GREY, RED};
 use super::report::{Claim, Rerun, Summary, Verdict};
 use super::Context;
 use crate::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG, MAX_SATURATION_FRACTION, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
 use crate::mission::Flight;
+use crate::plot::{viridis, Chart, Shape, Sheet, Stroke, BLUE, GREY, RED};
 
 /// gamma_k = (10 + k) / 10, k = 0..=20: exact decimals, so the rerun commands read 1.1, not 1.1000000000000001.
 pub fn gammas() -> Vec<f64> {

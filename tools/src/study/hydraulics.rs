@@ -11,12 +11,12 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::chart::{Chart, Sheet, Stroke, BLUE, GREY, ORANGE};
 use super::report::{yes_no, Claim, Rerun, Summary, Verdict};
 use super::spectrum::amplitude_spectrum;
 use super::Context;
 use crate::metrics::{TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
 use crate::mission::{self, Flight, PaperRow};
+use crate::plot::{Chart, Sheet, Stroke, BLUE, GREY, ORANGE};
 
 pub const AGGRESSIVE_GAMMA: f64 = 0.3;
 pub const AGGRESSIVE_CARGO_RELEASE_KG_S: f64 = 19.0;

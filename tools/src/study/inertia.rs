@@ -5,12 +5,12 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::chart::{Chart, Shape, Sheet, Stroke, BLUE, CYCLE, GREY, ORANGE};
 use super::report::{Claim, Rerun, Summary, Verdict};
 use super::stats::{spread, spread_of};
 use super::Context;
 use crate::metrics::{SETTLING_BAND_DEG, TARGET_PITCH_DEG};
 use crate::mission::Flight;
+use crate::plot::{Chart, Shape, Sheet, Stroke, BLUE, CYCLE, GREY, ORANGE};
 
 pub const SCALES: [f64; 5] = [0.7, 0.85, 1.0, 1.15, 1.3];
 

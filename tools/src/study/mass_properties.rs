@@ -6,10 +6,10 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::chart::{Chart, Shape, Sheet, Stroke, BLUE, GREEN, GREY, ORANGE};
 use super::report::{Claim, Rerun, Summary, Verdict};
 use super::Context;
 use crate::mission::Flight;
+use crate::plot::{Chart, Shape, Sheet, Stroke, BLUE, GREEN, GREY, ORANGE};
 
 const KEEP: [&str; 15] = [
     "sbs.volume_front",

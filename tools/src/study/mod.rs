@@ -3,7 +3,6 @@
 //! `<out>/<name>/` and refreshing `<out>/report.md`. Definitions: docs/studies.md.
 
 mod cases;
-mod chart;
 mod design;
 mod dispersion;
 mod gamma;
@@ -15,6 +14,7 @@ mod nominal;
 mod report;
 mod spectrum;
 mod stats;
+mod trim;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -117,7 +117,7 @@ impl Context<'_> {
 
     /// Writes `sheet` as `<dir>/<file>.png|svg`; the reference names the PNG relative to
     /// the report (one folder up).
-    pub fn figure(&self, sheet: &chart::Sheet, file: &str, caption: impl Into<String>) -> Result<FigureRef> {
+    pub fn figure(&self, sheet: &crate::plot::Sheet, file: &str, caption: impl Into<String>) -> Result<FigureRef> {
         sheet.write(&self.dir.join(file))?;
         Ok(self.existing_figure(file, caption))
     }

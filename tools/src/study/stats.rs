@@ -1,8 +1,11 @@
 //! Ensemble statistics of the studies: streaming mean and variance (Welford), per time
 //! sample for the dispersion band; confidence intervals of a pass rate (Wilson) and of a
-//! mean (normal approximation); the sensitivity spread of a sweep.
+//! mean (normal approximation); the sensitivity spread of a sweep; the distribution of a
+//! metric over an ensemble (percentiles, empirical distribution function).
 
 use serde::Serialize;
+
+use crate::metrics::percentile;
 
 /// z of a two-sided 95 % normal interval.
 pub const Z_95: f64 = 1.959963984540054;
@@ -103,6 +106,61 @@ pub fn spread_of(values: &[Option<f64>]) -> Option<f64> {
     all.filter(|v| !v.is_empty()).map(|v| spread(&v))
 }
 
+/// A metric over an ensemble: how many runs have it finite, and their mean, standard
+/// deviation and percentiles (metrics.rs's interpolation).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Distribution {
+    pub runs: usize,
+    pub finite: usize,
+    pub mean: f64,
+    pub std_dev: f64,
+    pub min: f64,
+    pub p5: f64,
+    pub p25: f64,
+    pub median: f64,
+    pub p75: f64,
+    pub p95: f64,
+    pub max: f64,
+}
+
+impl Distribution {
+    /// Over the finite `values` (the others count in `runs` only).
+    pub fn of(values: &[f64]) -> Distribution {
+        let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+        let mut moments = Welford::default();
+        finite.iter().for_each(|&v| moments.push(v));
+        let at = |p: f64| percentile(&finite, p);
+        Distribution {
+            runs: values.len(),
+            finite: finite.len(),
+            mean: if finite.is_empty() { f64::NAN } else { moments.mean },
+            std_dev: moments.std_dev(),
+            min: at(0.0),
+            p5: at(5.0),
+            p25: at(25.0),
+            median: at(50.0),
+            p75: at(75.0),
+            p95: at(95.0),
+            max: at(100.0),
+        }
+    }
+}
+
+/// The empirical distribution function F(x) = #{runs with value <= x} / runs as a step
+/// path: the runs without a finite value (or outside `keep`) never count, so F ends below 1
+/// by their share.
+pub fn ecdf(values: &[f64], keep: impl Fn(f64) -> bool) -> Vec<(f64, f64)> {
+    let mut sorted: Vec<f64> = values.iter().copied().filter(|v| v.is_finite() && keep(*v)).collect();
+    sorted.sort_by(f64::total_cmp);
+    let n = values.len() as f64;
+    let mut steps = Vec::with_capacity(2 * sorted.len());
+    for (k, &v) in sorted.iter().enumerate() {
+        steps.push((v, k as f64 / n));
+        steps.push((v, (k + 1) as f64 / n));
+    }
+    steps
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -173,5 +231,28 @@ mod tests {
         assert!(spread(&[]).is_nan() && spread(&[1.0, f64::NAN]).is_nan());
         assert_eq!(spread_of(&[Some(418.6), Some(409.6), Some(411.0)]), Some(418.6 - 409.6));
         assert_eq!(spread_of(&[Some(1.0), None]), None);
+    }
+
+    #[test]
+    fn distributions_count_finite_values_and_interpolate_percentiles() {
+        // 0, 1, ..., 100 and two runs without a value: P5 = 5, median 50, mean 50
+        let mut values: Vec<f64> = (0..=100).map(f64::from).collect();
+        values.extend([f64::NAN, f64::INFINITY]);
+        let d = Distribution::of(&values);
+        assert_eq!((d.runs, d.finite), (103, 101));
+        assert_eq!((d.min, d.p5, d.p25, d.median, d.p75, d.p95, d.max), (0.0, 5.0, 25.0, 50.0, 75.0, 95.0, 100.0));
+        assert!((d.mean - 50.0).abs() < 1e-12);
+        // sample standard deviation of 0..=100: sqrt(101 * 102 / 12)
+        assert!((d.std_dev - (101.0f64 * 102.0 / 12.0).sqrt()).abs() < 1e-9, "{}", d.std_dev);
+        let none = Distribution::of(&[f64::NAN]);
+        assert!(none.finite == 0 && none.mean.is_nan() && none.median.is_nan());
+    }
+
+    #[test]
+    fn the_empirical_distribution_steps_by_one_run_and_leaves_out_missing_values() {
+        let steps = ecdf(&[3.0, 1.0, f64::NAN, 2.0], |_| true);
+        assert_eq!(steps, [(1.0, 0.0), (1.0, 0.25), (2.0, 0.25), (2.0, 0.5), (3.0, 0.5), (3.0, 0.75)]);
+        // a log axis keeps only positive values; F still counts every run
+        assert_eq!(ecdf(&[0.0, 10.0], |v| v > 0.0), [(10.0, 0.0), (10.0, 0.5)]);
     }
 }
