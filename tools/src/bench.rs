@@ -572,7 +572,7 @@ fn study_memory(exe: &Path, args: &BenchArgs, out: &str) -> Result<Verdict> {
     ]
     .map(String::from);
     let (study_what, (study_mib, study_wall)) = match peak_memory(exe, &study) {
-        Ok(measured) => (format!("`tools study dispersion` ({} + 20 cases, 2 threads)", args.study_runs), measured),
+        Ok(measured) => (format!("`tools study dispersion` ({} cases as drawn and trimmed, 2 x {} + 1 runs, 2 threads)", args.study_runs, args.study_runs), measured),
         Err(error) => {
             println!("   `tools study dispersion` did not run ({error}); measuring a loop of missions instead");
             let probe = ["bench".into(), "--ssp".into(), ssp, "--memory-loop".into(), args.study_runs.to_string()];
