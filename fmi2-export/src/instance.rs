@@ -276,7 +276,6 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// The variable `vr` if it is of type `base` and may be set in the current state.
     /// The set rule of `vr` as a `base` variable in the present (settable) state.
     fn set_rule(&self, base: BaseType, vr: u32) -> SetRule {
         let rules = match self.state {
