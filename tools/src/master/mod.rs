@@ -33,7 +33,8 @@
 //! 1. Every component with `k mod m_i = 0`, in .ssd order: set its connected inputs if a
 //!    transfer changed them since its last step; `fmi2DoStep(t_k, t_{k+m_i} - t_k)`.
 //! 2. `k <- k + 1`. Every component with `k mod m_i = 0` (its step ends at `t_k`): read
-//!    its outputs.
+//!    its connected outputs, and the recorded-only ones when a row falls before its next
+//!    step (until then they cannot change).
 //! 3. Every connection with `k mod lcm(m_from, m_to) = 0`: copy the output to the input
 //!    (libcosim's transfer rule; when one multiplier divides the other this is "the
 //!    latest completed output, held, at the consumer's next step").
