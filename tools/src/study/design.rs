@@ -23,7 +23,7 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::report::{Claim, Rerun, Summary, Verdict};
+use super::report::{Claim, Summary, Verdict};
 use super::Context;
 use crate::metrics::MAX_ALTITUDE_ERROR_M;
 use crate::plot::{Chart, Shape, Sheet, Stroke, CYCLE, GREEN, GREY, RED};
@@ -197,18 +197,15 @@ pub fn run(ctx: &Context) -> Result<Summary> {
          {pass_hi}/{n_hi} at or above. Per design: `design/cases.csv` (failures named), `design/results.json`.\n",
         points.len()
     );
-    Ok(Summary {
-        study: "design".into(),
-        title: "Pi_HPC design screening (Figure 17 made quantitative)".into(),
-        runs: outcomes.len(),
-        threads: ctx.threads,
-        wall_time_s: 0.0,
+    Ok(Summary::of_outcomes(
+        "design",
+        "Pi_HPC design screening (Figure 17 made quantitative)",
+        ctx.threads,
+        &outcomes,
         claims,
         body,
         figures,
-        reruns: outcomes.iter().map(|o| Rerun { case: o.case.id.clone(), command: o.command.clone() }).collect(),
-        more_reruns: None,
-    })
+    ))
 }
 
 /// `rho_tau` = rho_w tau_resp (kg s/m^3), the slope of the Pi_HPC = 1 ray.

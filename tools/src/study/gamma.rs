@@ -6,7 +6,7 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::report::{Claim, Rerun, Summary, Verdict};
+use super::report::{Claim, Summary, Verdict};
 use super::Context;
 use crate::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG, MAX_SATURATION_FRACTION, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
 use crate::mission::Flight;
@@ -92,18 +92,15 @@ pub fn run(ctx: &Context) -> Result<Summary> {
          variable-property-aware controller, 21 independent runs. Largest passing factor: {largest_passing:.1}.\n\n{table}\n\
          Traces: `gamma/traces.csv`.\n"
     );
-    Ok(Summary {
-        study: "gamma".into(),
-        title: "Actuator time-constant sweep (Figure 15)".into(),
-        runs: outcomes.len(),
-        threads: ctx.threads,
-        wall_time_s: 0.0,
+    Ok(Summary::of_outcomes(
+        "gamma",
+        "Actuator time-constant sweep (Figure 15)",
+        ctx.threads,
+        &outcomes,
         claims,
         body,
         figures,
-        reruns: outcomes.iter().map(|o| Rerun { case: o.case.id.clone(), command: o.command.clone() }).collect(),
-        more_reruns: None,
-    })
+    ))
 }
 
 fn figure_15(gammas: &[f64], flights: &[(Outcome, Flight)]) -> Sheet {

@@ -11,7 +11,7 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::report::{yes_no, Claim, Rerun, Summary, Verdict};
+use super::report::{yes_no, Claim, Summary, Verdict};
 use super::spectrum::amplitude_spectrum;
 use super::Context;
 use crate::metrics::{TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
@@ -136,18 +136,15 @@ pub fn run(ctx: &Context) -> Result<Summary> {
         comparison.peak_line_force_n / 1e3,
         comparison.peak_line_force_time_s,
     );
-    Ok(Summary {
-        study: "hydraulics".into(),
-        title: "Transient-hydraulic versus quasi-static (Figure 13)".into(),
-        runs: outcomes.len(),
-        threads: ctx.threads,
-        wall_time_s: 0.0,
+    Ok(Summary::of_outcomes(
+        "hydraulics",
+        "Transient-hydraulic versus quasi-static (Figure 13)",
+        ctx.threads,
+        &outcomes,
         claims,
         body,
         figures,
-        reruns: outcomes.iter().map(|o| Rerun { case: o.case.id.clone(), command: o.command.clone() }).collect(),
-        more_reruns: None,
-    })
+    ))
 }
 
 /// The transient-minus-quasi-static discrepancy on the common samples.

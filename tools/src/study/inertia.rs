@@ -5,7 +5,7 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::report::{Claim, Rerun, Summary, Verdict};
+use super::report::{Claim, Summary, Verdict};
 use super::stats::{spread, spread_of};
 use super::Context;
 use crate::metrics::{SETTLING_BAND_DEG, TARGET_PITCH_DEG};
@@ -174,18 +174,15 @@ pub fn run(ctx: &Context) -> Result<Summary> {
         spread_text(vpa.settling_spread_s),
         spread_text(frozen.settling_spread_s),
     );
-    Ok(Summary {
-        study: "inertia".into(),
-        title: "Pitch-inertia sweep (Figure 14)".into(),
-        runs: outcomes.len(),
-        threads: ctx.threads,
-        wall_time_s: 0.0,
+    Ok(Summary::of_outcomes(
+        "inertia",
+        "Pitch-inertia sweep (Figure 14)",
+        ctx.threads,
+        &outcomes,
         claims,
         body,
         figures,
-        reruns: outcomes.iter().map(|o| Rerun { case: o.case.id.clone(), command: o.command.clone() }).collect(),
-        more_reruns: None,
-    })
+    ))
 }
 
 fn spread_text(s: Option<f64>) -> String {

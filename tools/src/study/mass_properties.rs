@@ -6,7 +6,7 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::report::{Claim, Rerun, Summary, Verdict};
+use super::report::{Claim, Summary, Verdict};
 use super::Context;
 use crate::mission::Flight;
 use crate::plot::{Chart, Shape, Sheet, Stroke, BLUE, GREEN, GREY, ORANGE};
@@ -165,18 +165,15 @@ pub fn run(ctx: &Context) -> Result<Summary> {
         ch.max_abs_inertia_rate_differentiated_kg_m2_s,
         ch.max_abs_inertia_rate_output_kg_m2_s,
     );
-    Ok(Summary {
-        study: "mass-properties".into(),
-        title: "Mass-property evolution of the nominal run (Figures 7-9)".into(),
-        runs: 1,
-        threads: ctx.threads,
-        wall_time_s: 0.0,
+    Ok(Summary::of_outcomes(
+        "mass-properties",
+        "Mass-property evolution of the nominal run (Figures 7-9)",
+        ctx.threads,
+        std::slice::from_ref(&outcome),
         claims,
         body,
         figures,
-        reruns: vec![Rerun { case: outcome.case.id.clone(), command: outcome.command.clone() }],
-        more_reruns: None,
-    })
+    ))
 }
 
 const TANK_COLOURS: [plotters::style::RGBColor; 3] = [BLUE, ORANGE, GREEN];

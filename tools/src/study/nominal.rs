@@ -3,7 +3,7 @@
 use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
-use super::report::{yes_no, Claim, Rerun, Summary, Verdict};
+use super::report::{yes_no, Claim, Summary, Verdict};
 use super::Context;
 use crate::mission::{self, Flight, PAPER_FROZEN, PAPER_VPA};
 
@@ -71,19 +71,16 @@ pub fn run(ctx: &Context) -> Result<Summary> {
         cases::seconds(vpa.settling_after_climb_s),
         cases::seconds(frozen.settling_after_climb_s),
     );
-    Ok(Summary {
-        study: "nominal".into(),
-        title: "Nominal mission and fair ablation (Table 6)".into(),
-        runs: outcomes.len(),
-        threads: ctx.threads,
-        wall_time_s: 0.0,
+    Ok(Summary::of_outcomes(
+        "nominal",
+        "Nominal mission and fair ablation (Table 6)",
+        ctx.threads,
+        &outcomes,
         claims,
         body,
-        figures: vec![ctx.existing_figure(
+        vec![ctx.existing_figure(
             "mission",
             "Nominal mission, both controllers: altitude, vertical speed, pitch, pitch rate, total mass, tank volumes, pump, drain valves; targets dashed, phase changes marked.",
         )],
-        reruns: outcomes.iter().map(|o| Rerun { case: o.case.id.clone(), command: o.command.clone() }).collect(),
-        more_reruns: None,
-    })
+    ))
 }

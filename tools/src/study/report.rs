@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context as _, Result};
 use serde::{Deserialize, Serialize};
 
+use super::cases::Outcome;
+
 /// Does our number support the paper's claim?
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -99,6 +101,30 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// The summary of a study that flew `outcomes`, each rerunnable by its command.
+    pub fn of_outcomes(
+        study: &str,
+        title: &str,
+        threads: usize,
+        outcomes: &[Outcome],
+        claims: Vec<Claim>,
+        body: String,
+        figures: Vec<FigureRef>,
+    ) -> Summary {
+        Summary {
+            study: study.into(),
+            title: title.into(),
+            runs: outcomes.len(),
+            threads,
+            wall_time_s: 0.0,
+            claims,
+            body,
+            figures,
+            reruns: outcomes.iter().map(|o| Rerun { case: o.case.id.clone(), command: o.command.clone() }).collect(),
+            more_reruns: None,
+        }
+    }
+
     pub fn save(&self, dir: &Path) -> Result<PathBuf> {
         let path = dir.join("summary.json");
         std::fs::write(&path, serde_json::to_string_pretty(self)? + "\n").with_context(|| format!("writing {}", path.display()))?;
