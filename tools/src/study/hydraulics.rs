@@ -14,7 +14,7 @@ use super::cases::{self, Case, Controller, Outcome};
 use super::report::{yes_no, Claim, Summary, Verdict};
 use super::spectrum::amplitude_spectrum;
 use super::Context;
-use crate::metrics::{TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
+use crate::metrics::{Acceptance, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
 use crate::mission::{self, Flight, PaperRow};
 use crate::plot::{Chart, Sheet, Stroke, BLUE, GREY, ORANGE};
 
@@ -44,6 +44,18 @@ const PAPER_QUASI_STATIC: PaperRow = PaperRow {
 const KEEP: [&str; 5] = ["airship.altitude", "airship.pitch", "airship.q", "sbs.line_force_z", "sbs.line_moment_y"];
 /// A pitch discrepancy the pitch panel resolves (deg): the models "differ measurably" above it.
 const DISCERNIBLE_PITCH_DEG: f64 = 0.05;
+
+/// The claim that `acceptance`'s run passes Table 5, beside the paper's numbers.
+fn passes(claim: &str, paper: &str, acceptance: &Acceptance) -> Claim {
+    let a = acceptance;
+    Claim::new(
+        claim,
+        paper,
+        format!("{}: {:.3} m, {:.3} deg, saturation {:.3}", yes_no(a.pass), a.altitude_error_m, a.pitch_rms_deg, a.saturation_fraction),
+        "passes Table 5",
+        Verdict::of(a.pass),
+    )
+}
 
 pub fn run(ctx: &Context) -> Result<Summary> {
     let systems = ctx.systems();
@@ -87,20 +99,8 @@ pub fn run(ctx: &Context) -> Result<Summary> {
         ("quasi-static (line_model 1)", aq, Some(&PAPER_QUASI_STATIC)),
     ]);
     let claims = vec![
-        Claim::new(
-            "The aggressive transient-hydraulic case passes",
-            "2.954 m, 0.149 deg, saturation 0",
-            format!("{}: {:.3} m, {:.3} deg, saturation {:.3}", yes_no(at.pass), at.altitude_error_m, at.pitch_rms_deg, at.saturation_fraction),
-            "passes Table 5",
-            Verdict::of(at.pass),
-        ),
-        Claim::new(
-            "The aggressive quasi-static case passes",
-            "4.576 m, 0.204 deg, saturation 0",
-            format!("{}: {:.3} m, {:.3} deg, saturation {:.3}", yes_no(aq.pass), aq.altitude_error_m, aq.pitch_rms_deg, aq.saturation_fraction),
-            "passes Table 5",
-            Verdict::of(aq.pass),
-        ),
+        passes("The aggressive transient-hydraulic case passes", "2.954 m, 0.149 deg, saturation 0", at),
+        passes("The aggressive quasi-static case passes", "4.576 m, 0.204 deg, saturation 0", aq),
         Claim::new(
             "The transient-hydraulic run has the lower terminal errors",
             "altitude error 2.954 vs 4.576 m; pitch RMS 0.149 vs 0.204 deg",
