@@ -1,4 +1,4 @@
-"""The fmpy co-simulation master: the Rust master's algorithm (``tools/src/master``, libcosim
+"""The fmpy co-simulation master: the Rust master's algorithm (``cosim/src/master``, libcosim
 0.11's fixed-step order) call for call, with fmpy's FMU2Slave. See docs/master.md."""
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """SSP 1.0 reading for the fmpy master: SystemStructure.ssd and .ssv parameter sets.
 
-The same subset and rules as the Rust reader (``tools/src/ssp``): one flat system of FMU
+The same subset and rules as the Rust reader (``cosim/src/ssp``): one flat system of FMU
 components, connections from an ``output`` connector to an ``input`` one, at most one source
 per input, parameter bindings from .ssv files or inline, ``ssd:DefaultExperiment`` start and
 stop, and the Open Simulation Platform annotations ``osp:FixedStepAlgorithm baseStepSize``

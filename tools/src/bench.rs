@@ -28,8 +28,8 @@ use anyhow::{bail, Context as _, Result};
 use rayon::prelude::*;
 use serde_json::Value;
 
-use crate::fmi::{BaseType, Fmu, Logging};
-use crate::master::{self, Options, Recorder, Simulation};
+use airship_cosim::fmi::{BaseType, Fmu, Logging};
+use airship_cosim::master::{self, Options, Recorder, Simulation};
 use crate::{direct, mission};
 
 #[derive(clap::Args)]
@@ -309,17 +309,6 @@ fn moc_rates(moc: &Path, cells: usize, step_s: f64, stop_s: f64, repeats: usize)
     Ok((through_fmi.value / through_fmi.wall_s, called.value / called.wall_s))
 }
 
-/// The 7 columns a mission is judged on (what a study records).
-const ACCEPTANCE_COLUMNS: [&str; 7] = [
-    "airship.altitude",
-    "airship.pitch",
-    "controller.mission_phase",
-    "sbs.capacity_saturated",
-    "controller.valve_capacity_saturated",
-    "controller.allocation_residual",
-    "sbs.ballast_mass",
-];
-
 pub fn run(args: &BenchArgs) -> Result<()> {
     if let Some(runs) = args.memory_loop {
         return memory_loop(&args.ssp, runs);
@@ -368,7 +357,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
              (most in {worst}); rebuild the FMUs from these sources (`tools build`) and this binary"
         );
     }
-    let minimal = Options { outputs: Some(ACCEPTANCE_COLUMNS.map(String::from).to_vec()), ..Options::default() };
+    let minimal = Options { outputs: Some(airship_cosim::ACCEPTANCE_COLUMNS.map(String::from).to_vec()), ..Options::default() };
     let fmi_minimal = fastest(repeats, || fly_fmi(&simulation, &minimal))?;
     let csv = tempfile::NamedTempFile::new()?;
     let with_csv = fastest(repeats, || Ok(simulation.run_to_csv(&options, csv.path())?))?;

@@ -10,7 +10,7 @@ use anyhow::{bail, Context as _, Result};
 use zip::write::SimpleFileOptions;
 
 use crate::fmus::{self, FmuSpec};
-use crate::ssp::SsdVariant;
+use airship_cosim::ssp::SsdVariant;
 
 /// Separate from the workspace's own target folder: the `export` feature changes the crates.
 fn fmu_target_dir() -> PathBuf {
@@ -95,14 +95,14 @@ pub fn package_system(out: &Path, variant: SsdVariant, fmu_dir: &Path, controlle
     let sbs = fmu_dir.join("sbs.fmu");
     let sensors = fmu_dir.join("sensors.fmu");
     let packaged = [
-        crate::ssp::PackagedFmu { source: "resources/airship.fmu", path: &airship },
-        crate::ssp::PackagedFmu { source: "resources/sbs.fmu", path: &sbs },
-        crate::ssp::PackagedFmu { source: "resources/sensors.fmu", path: &sensors },
-        crate::ssp::PackagedFmu { source: "resources/controller.fmu", path: controller },
+        airship_cosim::ssp::PackagedFmu { source: "resources/airship.fmu", path: &airship },
+        airship_cosim::ssp::PackagedFmu { source: "resources/sbs.fmu", path: &sbs },
+        airship_cosim::ssp::PackagedFmu { source: "resources/sensors.fmu", path: &sensors },
+        airship_cosim::ssp::PackagedFmu { source: "resources/controller.fmu", path: controller },
     ];
     let ssv = [ssp.join("airship.ssv"), ssp.join("sbs.ssv"), ssp.join("sensors.ssv")];
     let ssv: Vec<&Path> = ssv.iter().map(PathBuf::as_path).collect();
-    crate::ssp::write_ssp(out, &ssp.join("SystemStructure.ssd"), variant, &packaged, &ssv)
+    airship_cosim::ssp::write_ssp(out, &ssp.join("SystemStructure.ssd"), variant, &packaged, &ssv)
         .with_context(|| format!("packaging {}", out.display()))?;
     eprintln!("wrote {}", out.display());
     Ok(())

@@ -17,8 +17,8 @@ use fmu_moc::MocFmu;
 use fmu_sbs::SbsFmu;
 use fmu_sensors::SensorsFmu;
 
-use crate::fmi::Fmu;
-use crate::master::{CosimSlave, Plan, Simulation};
+use airship_cosim::fmi::Fmu;
+use airship_cosim::master::{CosimSlave, Plan, Simulation};
 
 /// A refused or failed call of a linked model (the message the FMU would have logged).
 #[derive(Debug, Clone, PartialEq)]
@@ -214,9 +214,9 @@ mod tests {
     use fmi2_export::{model_description_xml, Model};
 
     use super::*;
-    use crate::fmi::ModelDescription;
-    use crate::master::{run, Options, Recorder};
-    use crate::ssp::{resolve_connections, System};
+    use airship_cosim::fmi::ModelDescription;
+    use airship_cosim::master::{run, Options, Recorder};
+    use airship_cosim::ssp::{resolve_connections, System};
 
     thread_local! {
         static COUNTING: Cell<bool> = const { Cell::new(false) };

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context as _, Result};
 
-use crate::fmi::{BaseType, Fmu, Logging};
+use airship_cosim::fmi::{BaseType, Fmu, Logging};
 use crate::leff::{self, Interval, Record, RefinementRun, ValveSignal, REFINEMENT_CELLS};
 
 /// The reference case of SPEC section 8 as the moc FMU's parameters.

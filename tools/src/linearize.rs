@@ -29,7 +29,7 @@ use fmu_sbs::SbsParams;
 use nalgebra::DMatrix;
 use serde::Serialize;
 
-use crate::fmi::{BaseType, Fmu, Logging};
+use airship_cosim::fmi::{BaseType, Fmu, Logging};
 
 /// Standard gravity (m/s^2).
 const G: f64 = 9.80665;

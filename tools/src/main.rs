@@ -6,19 +6,17 @@ mod bench;
 mod bundle;
 mod fit_leff;
 mod direct;
-mod fmi;
 mod fmus;
-mod interrupt;
 mod leff;
 mod linearize;
-mod master;
-mod metrics;
 mod mission;
 mod plot;
-mod ssp;
 mod study;
 mod supervise;
-mod unpack;
+#[cfg(test)]
+mod importer_tests;
+#[cfg(test)]
+mod master_moc_tests;
 #[cfg(test)]
 mod test_fmus;
 
@@ -28,7 +26,8 @@ use std::process::ExitCode;
 use anyhow::{Context as _, Result};
 use clap::{Parser, Subcommand};
 
-use master::{Options, Simulation};
+use airship_cosim::master::{self, Options, Simulation};
+use airship_cosim::{interrupt, metrics};
 
 #[derive(Parser)]
 #[command(name = "tools", about = "Cargo-airship co-simulation: build FMUs and systems, run missions, fit L_eff")]
@@ -163,7 +162,7 @@ fn mission(ssp_dir: &Path, out: &Path, args: &RunArgs) -> Result<bool> {
     let mut flights = Vec::new();
     for (stem, controller) in bundle::SYSTEMS {
         let simulation = Simulation::open(&ssp_dir.join(format!("{stem}.ssp")), &[])?;
-        let fly = |options: &Options, csv: PathBuf| -> Result<mission::Flight> {
+        let fly = |options: &Options, csv: PathBuf| -> Result<airship_cosim::Flight> {
             let flight = mission::fly(&simulation, options, &mission::FIGURE_COLUMNS, Some(&csv))?;
             if let Some(failure) = &flight.failure {
                 eprintln!("{controller}: {failure} (rows up to it in {})", csv.display());
@@ -190,7 +189,7 @@ fn mission(ssp_dir: &Path, out: &Path, args: &RunArgs) -> Result<bool> {
         .collect();
     let json_path = out.join("acceptance.json");
     std::fs::write(&json_path, serde_json::to_string_pretty(&json)? + "\n")?;
-    let labelled: Vec<(&str, &mission::Flight)> = flights.iter().map(|(c, f, _)| (*c, f)).collect();
+    let labelled: Vec<(&str, &airship_cosim::Flight)> = flights.iter().map(|(c, f, _)| (*c, f)).collect();
     for path in mission::write_mission_figure(&labelled, out)? {
         println!("wrote {}", path.display());
     }

@@ -1,138 +1,25 @@
-//! Flying a mission on an .ssp with our master: the run, its Table 5 acceptance, the
-//! acceptance table beside the paper's Table 6, and the mission figures.
+//! Flying a mission on an .ssp with our master (the library's [`airship_cosim::fly`], with
+//! every column in a CSV file if asked), the acceptance table beside the paper's Table 6, and
+//! the mission figures.
 
-use std::io;
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
 
-use crate::master::{CsvRecorder, MasterError, Options, Recorder, Simulation};
-use crate::metrics::{self, Acceptance, Equilibrium, Sample, Trace};
+use airship_cosim::master::{CsvRecorder, Options, Simulation};
+use airship_cosim::metrics::{self, Acceptance, Equilibrium};
+use airship_cosim::{Columns, Flight};
 use crate::plot::{Figure, Panel, Series};
 
-/// Columns the acceptance needs, as `component.variable`.
-const ALTITUDE: &str = "airship.altitude";
-const PITCH: &str = "airship.pitch";
-const PHASE: &str = "controller.mission_phase";
-const TANK_SATURATED: &str = "sbs.capacity_saturated";
-const VALVE_SATURATED: &str = "controller.valve_capacity_saturated";
-const RESIDUAL: &str = "controller.allocation_residual";
-const BALLAST: &str = "sbs.ballast_mass";
-pub const ACCEPTANCE_COLUMNS: [&str; 7] = [ALTITUDE, PITCH, PHASE, TANK_SATURATED, VALVE_SATURATED, RESIDUAL, BALLAST];
-
-/// Keeps chosen columns of the recorded rows in memory.
-pub struct Columns {
-    wanted: Vec<String>,
-    index: Vec<Option<usize>>,
-    pub time_s: Vec<f64>,
-    pub values: Vec<Vec<f64>>,
-}
-
-impl Columns {
-    pub fn new(wanted: &[&str]) -> Columns {
-        Columns {
-            wanted: wanted.iter().map(|s| s.to_string()).collect(),
-            index: Vec::new(),
-            time_s: Vec::new(),
-            values: vec![Vec::new(); wanted.len()],
-        }
-    }
-
-    /// The recorded values of `name` (one of the wanted columns).
-    pub fn get(&self, name: &str) -> &[f64] {
-        let k = self.wanted.iter().position(|w| w == name).unwrap_or_else(|| panic!("column {name} not kept"));
-        &self.values[k]
-    }
-}
-
-impl Recorder for Columns {
-    fn header(&mut self, columns: &[String]) -> io::Result<()> {
-        self.index = self.wanted.iter().map(|w| columns.iter().position(|c| c == w)).collect();
-        if let Some(missing) = self.wanted.iter().zip(&self.index).find(|(_, i)| i.is_none()) {
-            return Err(io::Error::new(io::ErrorKind::NotFound, format!("the run records no column '{}'", missing.0)));
-        }
-        Ok(())
-    }
-
-    fn row(&mut self, time: f64, values: &[f64]) -> io::Result<()> {
-        self.time_s.push(time);
-        for (column, index) in self.values.iter_mut().zip(&self.index) {
-            column.push(index.map_or(f64::NAN, |i| values[i]));
-        }
-        Ok(())
-    }
-}
-
-/// Sends every row to two recorders.
-struct Tee<'a>(&'a mut dyn Recorder, &'a mut dyn Recorder);
-
-impl Recorder for Tee<'_> {
-    fn header(&mut self, columns: &[String]) -> io::Result<()> {
-        self.0.header(columns)?;
-        self.1.header(columns)
-    }
-
-    fn row(&mut self, time: f64, values: &[f64]) -> io::Result<()> {
-        self.0.row(time, values)?;
-        self.1.row(time, values)
-    }
-}
-
-/// One flown mission: what was kept, its acceptance, and why it stopped early if it did.
-pub struct Flight {
-    pub columns: Columns,
-    pub acceptance: Acceptance,
-    pub failure: Option<String>,
-}
-
-impl Flight {
-    /// The equilibrium check (SPEC 12) on this flight; meaningful for a flight flown to
-    /// `metrics::EQUILIBRIUM_STOP_TIME_S`.
-    pub fn equilibrium(&self) -> Equilibrium {
-        metrics::equilibrium(&trace(&self.columns, self.failure.is_none()))
-    }
-}
-
-fn trace(columns: &Columns, finished: bool) -> Trace {
-    let mut trace = Trace { states_finite: finished, ..Trace::default() };
-    let (h, theta, phase) = (columns.get(ALTITUDE), columns.get(PITCH), columns.get(PHASE));
-    let (tank, valve, residual, ballast) =
-        (columns.get(TANK_SATURATED), columns.get(VALVE_SATURATED), columns.get(RESIDUAL), columns.get(BALLAST));
-    for k in 0..columns.time_s.len() {
-        trace.push(Sample {
-            time_s: columns.time_s[k],
-            altitude_m: h[k],
-            pitch_rad: theta[k],
-            mission_phase: phase[k] as i32,
-            saturated: tank[k] != 0.0 || valve[k] != 0.0,
-            allocation_residual: residual[k],
-            ballast_mass_kg: ballast[k],
-        });
-    }
-    trace
-}
-
-/// Fly `simulation` with `options`, keeping `keep` (besides the acceptance columns) in
-/// memory and, with `csv`, every recorded column in that file. A run that an FMU stops is
-/// judged on what it recorded (and fails: its states are not all finite or it ended early).
+/// [`airship_cosim::fly`], with every recorded column also written to `csv` if given.
 pub fn fly(simulation: &Simulation, options: &Options, keep: &[&str], csv: Option<&Path>) -> Result<Flight> {
-    let mut wanted: Vec<&str> = ACCEPTANCE_COLUMNS.to_vec();
-    wanted.extend(keep.iter().filter(|k| !ACCEPTANCE_COLUMNS.contains(k)));
-    let mut columns = Columns::new(&wanted);
-    let outcome = match csv {
+    Ok(match csv {
         Some(path) => {
             let mut file = CsvRecorder::create(path)?;
-            simulation.run(options, &mut Tee(&mut columns, &mut file))
+            airship_cosim::fly(simulation, options, keep, Some(&mut file))?
         }
-        None => simulation.run(options, &mut columns),
-    };
-    let failure = match outcome {
-        Ok(_) => None,
-        Err(e @ MasterError::Component { .. }) => Some(e.to_string()),
-        Err(e) => return Err(e.into()),
-    };
-    let acceptance = metrics::evaluate(&trace(&columns, failure.is_none()));
-    Ok(Flight { columns, acceptance, failure })
+        None => airship_cosim::fly(simulation, options, keep, None)?,
+    })
 }
 
 /// The paper's Table 6 row for a controller, if it has one.

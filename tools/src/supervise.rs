@@ -2,7 +2,7 @@
 //! same executable) whose TMPDIR is a folder of the parent's; when the child ends, however it
 //! ends (an error, a signal, an FMU that crashes the process), the parent removes that folder
 //! with every `ssp-*` and `fmu-*` unpacked into it. SIGINT, SIGTERM and SIGHUP sent to the
-//! parent are passed on to the child, which stops its run cleanly ([`crate::interrupt`]).
+//! parent are passed on to the child, which stops its run cleanly ([`airship_cosim::interrupt`]).
 
 use std::os::unix::process::{CommandExt, ExitStatusExt};
 use std::process::{Command, ExitCode};
@@ -10,7 +10,7 @@ use std::process::{Command, ExitCode};
 use anyhow::{Context as _, Result};
 use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
 
-use crate::interrupt::signal_name;
+use airship_cosim::interrupt::signal_name;
 
 /// Set in the child's environment: it does the work itself.
 const CHILD: &str = "TOOLS_SUPERVISED_CHILD";

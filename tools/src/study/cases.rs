@@ -9,12 +9,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::bundle::SYSTEMS;
-use crate::fmi::{Fmu, Start};
-use crate::master::{Options, Simulation};
-use crate::metrics::Acceptance;
-use crate::mission::{self, Flight};
+use airship_cosim::master::{Options, Simulation};
+use airship_cosim::metrics::Acceptance;
+use airship_cosim::{Flight, ACCEPTANCE_COLUMNS};
+use crate::mission;
 use crate::plot::{Chart, Stroke, GREY};
-use crate::ssp::{ParameterValue, SspPackage};
 
 /// Seconds between recorded rows: the paper's 10 Hz log.
 pub const RECORD_INTERVAL_S: f64 = 0.1;
@@ -82,35 +81,25 @@ impl Case {
     }
 }
 
-/// A `component.variable=value` override; `{}` prints the shortest text that reads back to
-/// the same f64, so the rerun command reproduces the case exactly.
-pub fn parameter(name: &str, value: impl std::fmt::Display) -> String {
-    format!("{name}={value}")
-}
+pub use airship_cosim::parameter;
 
 /// The two packaged systems, opened once; each serves many parallel runs.
 pub struct Systems {
     ssp_dir: PathBuf,
     vpa: Simulation,
     frozen: Simulation,
-    /// The unpacked files, for the FMUs' start values (kept, so that a rebuild of the .ssp
-    /// during a study cannot mix two versions).
-    packages: [SspPackage; 2],
 }
 
 impl Systems {
     pub fn open(ssp_dir: &Path) -> Result<Systems> {
-        let open = |c: Controller| -> Result<(Simulation, SspPackage)> {
+        let open = |c: Controller| -> Result<Simulation> {
             let path = ssp_dir.join(format!("{}.ssp", c.system_stem()));
             if !path.is_file() {
                 bail!("{} is missing: run `tools build` first", path.display());
             }
-            let simulation = Simulation::open(&path, &[]).with_context(|| format!("opening {}", path.display()))?;
-            Ok((simulation, SspPackage::open(&path)?))
+            Simulation::open(&path, &[]).with_context(|| format!("opening {}", path.display()))
         };
-        let (vpa, vpa_package) = open(Controller::Vpa)?;
-        let (frozen, frozen_package) = open(Controller::Frozen)?;
-        Ok(Systems { ssp_dir: ssp_dir.to_owned(), vpa, frozen, packages: [vpa_package, frozen_package] })
+        Ok(Systems { ssp_dir: ssp_dir.to_owned(), vpa: open(Controller::Vpa)?, frozen: open(Controller::Frozen)? })
     }
 
     pub fn simulation(&self, c: Controller) -> &Simulation {
@@ -124,26 +113,9 @@ impl Systems {
         self.ssp_dir.join(format!("{}.ssp", c.system_stem()))
     }
 
-    /// The value the nominal run gives a Real parameter: its last .ssv binding in the
-    /// packaged system, else the start value in the component's modelDescription.xml.
+    /// The value the nominal run gives a Real parameter ([`Simulation::nominal`]).
     pub fn nominal(&self, c: Controller, component: &str, variable: &str) -> Result<f64> {
-        let system = self.simulation(c).system();
-        let Some(comp) = system.component(component) else { bail!("the system has no component '{component}'") };
-        let bound = comp.parameter_bindings.iter().flat_map(|b| &b.set.parameters).rfind(|p| p.name == variable);
-        if let Some(p) = bound {
-            return match p.value {
-                ParameterValue::Real(v) => Ok(v),
-                ParameterValue::Integer(v) => Ok(f64::from(v)),
-                _ => bail!("{component}.{variable} is bound to a non-numeric value"),
-            };
-        }
-        let package = &self.packages[usize::from(c == Controller::Frozen)];
-        let fmu = Fmu::open(&package.component_fmu(component)?)?;
-        match fmu.model_description().variable(variable)?.start {
-            Some(Start::Real(v)) => Ok(v),
-            Some(Start::Integer(v)) => Ok(f64::from(v)),
-            _ => bail!("{component}.{variable} has no numeric start value"),
-        }
+        Ok(self.simulation(c).nominal(component, variable)?)
     }
 
     /// The command line that reruns `case` alone, writing every output to `<dir>/<id>.csv`.
@@ -183,8 +155,8 @@ pub fn fly<T: Send>(
     bar: &ProgressBar,
     reduce: impl Fn(&Case, Flight) -> Result<T> + Sync,
 ) -> Result<Vec<T>> {
-    let mut outputs: Vec<String> = mission::ACCEPTANCE_COLUMNS.iter().map(|s| s.to_string()).collect();
-    outputs.extend(keep.iter().filter(|k| !mission::ACCEPTANCE_COLUMNS.contains(k)).map(|s| s.to_string()));
+    let mut outputs: Vec<String> = ACCEPTANCE_COLUMNS.iter().map(|s| s.to_string()).collect();
+    outputs.extend(keep.iter().filter(|k| !ACCEPTANCE_COLUMNS.contains(k)).map(|s| s.to_string()));
     let results = cases
         .par_iter()
         .map(|case| {

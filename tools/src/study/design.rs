@@ -25,7 +25,7 @@ use anyhow::Result;
 use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, Claim, Summary, Verdict};
 use super::Context;
-use crate::metrics::MAX_ALTITUDE_ERROR_M;
+use airship_cosim::metrics::MAX_ALTITUDE_ERROR_M;
 use crate::plot::{Chart, Shape, Sheet, Stroke, CYCLE, GREEN, GREY, RED};
 
 /// Q_max = (10 + 5 k) L/s, k = 0..=6: 0.010 .. 0.040 m^3/s.

@@ -8,8 +8,8 @@ use anyhow::Result;
 use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, Claim, Summary, Verdict};
 use super::Context;
-use crate::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG, MAX_SATURATION_FRACTION, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
-use crate::mission::Flight;
+use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG, MAX_SATURATION_FRACTION, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
+use airship_cosim::Flight;
 use crate::plot::{viridis, Chart, Shape, Sheet, Stroke, BLUE, GREY, RED};
 
 /// gamma_k = (10 + k) / 10, k = 0..=20: exact decimals, so the rerun commands read 1.1, not 1.1000000000000001.

@@ -14,8 +14,9 @@ use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, yes_no, Claim, Summary, Verdict};
 use super::spectrum::amplitude_spectrum;
 use super::Context;
-use crate::metrics::{Acceptance, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
-use crate::mission::{self, Flight, PaperRow};
+use airship_cosim::metrics::{Acceptance, TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
+use airship_cosim::Flight;
+use crate::mission::{self, PaperRow};
 use crate::plot::{Chart, Sheet, Stroke, BLUE, GREY, ORANGE};
 
 pub const AGGRESSIVE_GAMMA: f64 = 0.3;

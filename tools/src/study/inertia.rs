@@ -8,8 +8,8 @@ use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, Claim, Kind, Summary, Verdict, EFFECT_SIZE};
 use super::stats::{spread, spread_of};
 use super::Context;
-use crate::metrics::{SETTLING_BAND_DEG, TARGET_PITCH_DEG};
-use crate::mission::Flight;
+use airship_cosim::metrics::{SETTLING_BAND_DEG, TARGET_PITCH_DEG};
+use airship_cosim::Flight;
 use crate::plot::{Chart, Shape, Sheet, Stroke, BLUE, CYCLE, GREY, ORANGE};
 
 pub const SCALES: [f64; 5] = [0.7, 0.85, 1.0, 1.15, 1.3];

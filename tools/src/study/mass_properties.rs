@@ -8,7 +8,7 @@ use anyhow::Result;
 use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, Claim, Kind, Summary, Tolerance, Verdict};
 use super::Context;
-use crate::mission::Flight;
+use airship_cosim::Flight;
 use crate::plot::{Chart, Shape, Sheet, Stroke, BLUE, GREEN, GREY, ORANGE};
 
 const KEEP: [&str; 15] = [

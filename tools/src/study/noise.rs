@@ -13,7 +13,7 @@ use super::report::{Claim, Summary, Verdict};
 use super::stats::{ecdf, wilson_interval, Distribution, Z_95};
 use super::tracking::TrackingCharts;
 use super::Context;
-use crate::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
+use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
 use crate::plot::{Chart, Shape, Sheet, Stroke, BLUE, GREY, ORANGE, RED};
 
 /// The paper-sized ensemble of issue 12.

@@ -5,7 +5,8 @@ use anyhow::Result;
 use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, yes_no, Claim, Summary, Verdict};
 use super::Context;
-use crate::mission::{self, Flight, PAPER_FROZEN, PAPER_VPA};
+use airship_cosim::Flight;
+use crate::mission::{self, PAPER_FROZEN, PAPER_VPA};
 
 pub fn run(ctx: &Context) -> Result<Summary> {
     let systems = ctx.systems();

@@ -8,7 +8,7 @@ use anyhow::{Context as _, Result};
 use serde::{Deserialize, Serialize};
 
 use super::cases::Outcome;
-use crate::metrics::Acceptance;
+use airship_cosim::metrics::Acceptance;
 use crate::mission::PaperRow;
 
 /// Does our number support the paper's claim?
@@ -293,7 +293,7 @@ pub fn write_report(root: &Path, order: &[&str]) -> Result<PathBuf> {
     let mut md = String::from(
         "# Studies: our numbers beside the paper's\n\n\
          Cheng et al., *Drones* 2026, 10, 704, section 4, rerun on our FMUs with `tools study <name>` \
-         (definitions: `docs/studies.md`; metrics: `tools/src/metrics.rs`). Our aerodynamic table and \
+         (definitions: `docs/studies.md`; metrics: `cosim/src/metrics.rs`). Our aerodynamic table and \
          controller tuning differ from the paper's, so the numbers differ in detail; the verdict says \
          whether ours supports the paper's claim, by the test stated beside it.\n\n",
     );

@@ -5,7 +5,7 @@
 use plotters::style::RGBColor;
 
 use super::stats::ecdf;
-use crate::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
+use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
 use crate::plot::{Chart, Stroke, RED};
 
 pub struct TrackingCharts {

@@ -6,8 +6,8 @@ use anyhow::Result;
 use serde::Serialize;
 
 use super::{Variant, DRAWN_EVERY, HALF_WIDTH, HEAVINESS, MASS_BINS};
-use crate::metrics::{MAX_ABS_ALTITUDE_M, MAX_ABS_PITCH_DEG};
-use crate::mission::Flight;
+use airship_cosim::metrics::{MAX_ABS_ALTITUDE_M, MAX_ABS_PITCH_DEG};
+use airship_cosim::Flight;
 use crate::plot::Points;
 use crate::study::cases::{Case, Outcome, OutcomesCsv, Systems};
 use crate::study::stats::{wilson_interval, Distribution, SampleStatistics, Welford, Z_95};

@@ -26,9 +26,6 @@ mod figures;
 
 use anyhow::{Context as _, Result};
 use plotters::style::RGBColor;
-use rand::distributions::{Distribution as _, Uniform};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 
 use super::cases::{self, Case, CaseSeed, Controller, OutcomesCsv, Systems};
@@ -36,16 +33,15 @@ use super::report::{self, Claim, Kind, Rerun, Summary, Tolerance, Verdict};
 use super::stats::{Welford, Z_95};
 use super::trim::{NominalStart, Trim, WeighOff, RESERVE_KG};
 use super::Context;
-use crate::metrics::MAX_ALTITUDE_ERROR_M;
-use crate::mission::Flight;
+use airship_cosim::metrics::MAX_ALTITUDE_ERROR_M;
+use airship_cosim::Flight;
 use crate::plot::{Stroke, BLUE, ORANGE};
 use ensemble::{
     write_band_csv, write_convergence_csv, write_distributions_csv, write_pass_by_mass_csv, Ensemble, Paired, Reduced, METRICS,
 };
 use figures::{convergence_figure, ensemble_figure, variants_figure};
 
-/// Drones 2026, 10, 704.
-pub const DEFAULT_SEED: u64 = 20_260_704;
+pub use airship_cosim::dispersion::{draw, DEFAULT_SEED, DISPERSED, HALF_WIDTH};
 /// The paper's N = 20 terminal pitch (mean, standard deviation) [deg] and terminal-altitude
 /// standard deviation [m].
 const PAPER_TERMINAL_PITCH: (f64, f64) = (12.41, 2.15);
@@ -69,8 +65,6 @@ fn paper_std_dev_interval(sample_std_dev: f64) -> (f64, f64) {
     let dof = (PAPER_N - 1) as f64;
     (sample_std_dev * (dof / CHI2_19_UPPER).sqrt(), sample_std_dev * (dof / CHI2_19_LOWER).sqrt())
 }
-/// Half-width of the uniform dispersion (+-5 %).
-pub const HALF_WIDTH: f64 = 0.05;
 /// The paper's ensemble size.
 pub const PAPER_N: usize = 20;
 /// Cases flown (in both variants) between two merges into the streaming statistics.
@@ -82,21 +76,9 @@ const MASS_BINS: usize = 10;
 /// Kept beyond the acceptance columns: its first sample is the start's static heaviness.
 const HEAVINESS: &str = "airship.static_heaviness";
 
-/// The dispersed parameters and their factors (1 + u).
-pub const DISPERSED: [&str; 3] = ["airship.structural_mass", "airship.pitch_inertia_scale", "airship.aero_area_scale"];
-
-/// The three factors of case `stream`.
-pub fn draw(seed: u64, stream: u64) -> [f64; 3] {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    rng.set_stream(stream);
-    let u = Uniform::new_inclusive(-HALF_WIDTH, HALF_WIDTH);
-    [1.0 + u.sample(&mut rng), 1.0 + u.sample(&mut rng), 1.0 + u.sample(&mut rng)]
-}
-
 /// Case `k` as drawn: the nominal values of [`DISPERSED`] times its factors.
 pub fn case(k: usize, seed: u64, nominal: &[f64; 3]) -> Case {
-    let factors = draw(seed, k as u64);
-    let parameters = (0..3).map(|i| cases::parameter(DISPERSED[i], nominal[i] * factors[i])).collect();
+    let parameters = airship_cosim::dispersion::parameters(k as u64, seed, nominal);
     Case { id: format!("dispersion_{k:04}"), controller: Controller::Vpa, parameters, seed: Some(CaseSeed { seed, stream: k as u64 }) }
 }
 
@@ -489,7 +471,7 @@ fn body(
 
 /// The nominal values of the dispersed parameters.
 fn nominal_values(systems: &Systems) -> Result<[f64; 3]> {
-    Ok([nominal_of(systems, DISPERSED[0])?, nominal_of(systems, DISPERSED[1])?, nominal_of(systems, DISPERSED[2])?])
+    Ok(airship_cosim::dispersion::nominal(systems.simulation(Controller::Vpa))?)
 }
 
 /// The nominal run's value of `component.variable`.

@@ -64,7 +64,7 @@ mod slave;
 pub use error::MasterError;
 pub use plan::{Options, Plan};
 pub use record::{CsvRecorder, Recorder};
-pub use run::run;
+pub use run::{run, RunSummary};
 pub use simulation::Simulation;
 pub use slave::CosimSlave;
 

@@ -86,8 +86,13 @@ mod tests {
     use super::*;
     use crate::ssp::System;
 
+    /// The workspace's `ssp/` folder (beside this crate).
+    fn workspace_ssp() -> std::path::PathBuf {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("cosim/ has a parent").join("ssp")
+    }
+
     fn source() -> String {
-        std::fs::read_to_string(crate::fmus::workspace_root().join("ssp").join("SystemStructure.ssd")).unwrap()
+        std::fs::read_to_string(workspace_ssp().join("SystemStructure.ssd")).unwrap()
     }
 
     #[test]
@@ -108,7 +113,7 @@ mod tests {
     #[test]
     fn the_variant_is_the_same_system_without_step_size_hints() {
         let dir = tempfile::tempdir().unwrap();
-        let ssp = crate::fmus::workspace_root().join("ssp");
+        let ssp = workspace_ssp();
         for entry in std::fs::read_dir(&ssp).unwrap() {
             let path = entry.unwrap().path();
             std::fs::copy(&path, dir.path().join(path.file_name().unwrap())).unwrap();

@@ -4,8 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::fmi::{Fmu, Logging, ModelDescription};
-use crate::ssp::{resolve_connections, ResolvedConnection, SspError, SspPackage, System};
+use crate::fmi::{Fmu, Logging, ModelDescription, Start};
+use crate::ssp::{resolve_connections, ParameterValue, ResolvedConnection, SspError, SspPackage, System};
 
 use super::error::MasterError;
 use super::plan::{Options, Plan};
@@ -81,6 +81,33 @@ impl Simulation {
     /// The FMU of each component, in .ssd order (clones share one loaded binary).
     pub fn fmus(&self) -> &[Fmu] {
         &self.fmus
+    }
+
+    /// The value the nominal run gives a Real or Integer parameter `component.variable`: its
+    /// last .ssv binding in the system, else the start value in the component's FMU.
+    pub fn nominal(&self, component: &str, variable: &str) -> Result<f64, MasterError> {
+        let system = self.system();
+        let Some(index) = system.component_index(component) else {
+            return Err(MasterError::Plan(format!("the system has no component '{component}'")));
+        };
+        let comp = &system.components[index];
+        let bound = comp.parameter_bindings.iter().flat_map(|b| &b.set.parameters).rfind(|p| p.name == variable);
+        if let Some(p) = bound {
+            return match p.value {
+                ParameterValue::Real(v) => Ok(v),
+                ParameterValue::Integer(v) => Ok(f64::from(v)),
+                _ => Err(MasterError::Plan(format!("{component}.{variable} is bound to a non-numeric value"))),
+            };
+        }
+        let found = self.fmus[index]
+            .model_description()
+            .variable(variable)
+            .map_err(|e| MasterError::Plan(e.to_string()))?;
+        match found.start {
+            Some(Start::Real(v)) => Ok(v),
+            Some(Start::Integer(v)) => Ok(f64::from(v)),
+            _ => Err(MasterError::Plan(format!("{component}.{variable} has no numeric start value"))),
+        }
     }
 
     /// The resolved run for `options` (for a caller that brings its own slaves).

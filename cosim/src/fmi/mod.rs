@@ -25,7 +25,7 @@ mod logger;
 mod model_description;
 mod slave;
 
-pub use error::FmiError;
+pub use error::{FmiError, Status};
 pub use fmu::Fmu;
 pub(crate) use model_description::line_of;
 pub use model_description::{
@@ -33,5 +33,3 @@ pub use model_description::{
 };
 pub use slave::{Logging, Slave};
 
-#[cfg(test)]
-mod moc_tests;

@@ -1,4 +1,4 @@
-//! The importer against a real FMU: the workspace's moc FMU, built with its `export` feature
+//! The importer (`airship_cosim::fmi`) against a real FMU: the workspace's moc FMU, built with its `export` feature
 //! and bundled into a folder (modelDescription.xml from the export layer's writer +
 //! binaries/linux64/moc.so) whose path contains a space, so the resource URI is escaped.
 
@@ -7,8 +7,7 @@ use std::sync::OnceLock;
 
 use fmu_moc::{MocParams, MocPipe, ValveFlow};
 
-use super::*;
-use super::error::Status;
+use airship_cosim::fmi::{BaseType, FmiError, Fmu, Logging, ModelDescription, Slave, Status};
 
 const NO_LOG: Logging = Logging {
     logging_on: false,

@@ -26,7 +26,8 @@ pub use validate::{
     assignment_from_text, binding_assignments, resolve_connections, Assignment, ResolvedConnection,
 };
 
-#[cfg(test)]
-pub(crate) mod fixtures;
+#[cfg(any(test, feature = "fixtures"))]
+#[doc(hidden)]
+pub mod fixtures;
 #[cfg(test)]
 mod tests;

@@ -2,7 +2,7 @@
  *
  * The logger is C-variadic and printf-style, which stable Rust cannot define. This function
  * formats the message with vsnprintf and forwards the result to the non-variadic Rust function
- * tools_fmi2_log_message (tools/src/fmi/logger.rs), which files it under the instance whose
+ * tools_fmi2_log_message (cosim/src/fmi/logger.rs), which files it under the instance whose
  * log sink componentEnvironment points to. */
 #include <stdarg.h>
 #include <stdio.h>
