@@ -5,6 +5,7 @@ the mission's final state by our two masters, and a package with one .ssv value 
 
 from __future__ import annotations
 
+import functools
 import itertools
 import os
 import shutil
@@ -30,7 +31,11 @@ from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimObserver import CosimObserver
 
-from airship_cosim import simulate_ssp
+from airship_cosim import simulate_ssp as _simulate_ssp
+
+# The fmpy engine: the tests that import `simulate_ssp` from here are of the pure-Python master
+# (test_native.py checks the native engine, the default, against it and against `tools run`).
+simulate_ssp = functools.partial(_simulate_ssp, engine="fmpy")
 
 # Every FMU `tools build` writes (SPEC section 1).
 FMU_NAMES = ("airship", "sbs", "controller_vpa", "controller_frozen", "moc", "sensors")

@@ -43,7 +43,7 @@ import pytest
 from fmpy.ssp.simulation import simulate_ssp as fmpy_simulate_ssp
 from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, read_ssd
 
-from airship_cosim import simulate_ssp
+from fmu_support import simulate_ssp  # the fmpy engine
 from fmu_support import BASE_STEP_S, COMPARED, MISSION_STOP_S, existing, rust_final, variant_of, with_ssv_value
 
 FMPY_COUPLING = {"time_grid": "summed", "initial_inputs": "zero"}  # with the variant: fmpy's order

@@ -14,8 +14,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from airship_cosim import MasterError, SspError, simulate_ssp
+from airship_cosim import MasterError, SspError
 from fmu_support import existing, libcosim_ssp
+from fmu_support import simulate_ssp  # the fmpy engine
 
 ROOT = Path(__file__).resolve().parent.parent
 BASE_STEP = 0.005

@@ -22,8 +22,9 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from airship_cosim import MasterError, simulate_ssp
+from airship_cosim import MasterError
 from fmu_support import BASE_STEP_S, MISSION_STOP_S, existing, libcosim_ssp, read_csv, run_cli
+from fmu_support import simulate_ssp  # the fmpy engine
 
 MINIMAL_SOURCE = Path(__file__).resolve().parent / "minimal_controller"
 SYSTEMS = ("cargo_airship_vpa", "cargo_airship_frozen")

@@ -175,9 +175,13 @@ def simulate_ssp(
     fmus=None,
     time_grid="nanoseconds",
     initial_inputs="transferred",
+    engine="native",
 ):
     """Runs an SSP system (``.ssp`` zip, unpacked folder or ``.ssd`` file) and returns a NumPy
     structured array with a ``time`` field and one field per recorded ``component.variable``.
+
+    engine: ``"native"`` (our Rust master in this process, ``native.py``) or ``"fmpy"`` (this
+        module's pure-Python master on fmpy's FMU2Slave); the two give bit-identical results.
 
     controller: FMU file used for the component named ``controller`` (a controller swap).
     fmus: ``{component: FMU file}`` replacing any components' FMUs.
@@ -195,6 +199,19 @@ def simulate_ssp(
     The last two exist to predict other importers with this master (docs/master.md, "Other
     importers' coupling orders"); the defaults are the algorithm of the Rust master.
     """
+    if engine == "native":
+        if (time_grid, initial_inputs) != ("nanoseconds", "transferred"):
+            raise MasterError(f"time_grid={time_grid!r}, initial_inputs={initial_inputs!r}: other importers' "
+                              "coupling orders are options of engine='fmpy' only")
+        from .native import System
+
+        replacements = dict(fmus or {})
+        if controller is not None:
+            replacements["controller"] = controller
+        with System(ssp_path, replacements) as system:
+            return system.simulate(parameters, stop_time, record_interval, outputs)
+    if engine != "fmpy":
+        raise MasterError(f"engine {engine!r}: expected 'native' or 'fmpy'")
     if time_grid not in ("nanoseconds", "summed"):
         raise MasterError(f"time_grid {time_grid!r}: expected 'nanoseconds' or 'summed'")
     if initial_inputs not in ("transferred", "zero"):

@@ -71,6 +71,15 @@ pub enum Kind {
 }
 
 impl Kind {
+    /// "Real", "Integer" or "Boolean" (an Enumeration moves as an Integer).
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Real => "Real",
+            Kind::Integer => "Integer",
+            Kind::Boolean => "Boolean",
+        }
+    }
+
     fn of(base_type: BaseType) -> Option<Kind> {
         match base_type {
             BaseType::Real => Some(Kind::Real),
