@@ -99,11 +99,14 @@ class System:
         except _native.MasterError as error:
             raise _translated(error) from None
 
-    def dispersion_parameters(self, k: int, seed: int = DEFAULT_SEED) -> dict[str, float]:
+    def dispersion_overrides(self, k: int, seed: int = DEFAULT_SEED) -> list[str]:
         """Dispersion case ``k`` of ``seed`` as drawn, as ``tools study dispersion`` flies it:
-        ``{component.variable: value}`` for :data:`DISPERSED`."""
-        overrides = self._system.dispersion_parameters(k, seed)
-        return {name: float(value) for name, value in (o.split("=", 1) for o in overrides)}
+        its ``component.variable=value`` overrides as the Rust code writes them."""
+        return self._system.dispersion_parameters(k, seed)
+
+    def dispersion_parameters(self, k: int, seed: int = DEFAULT_SEED) -> dict[str, float]:
+        """The same as ``{component.variable: value}`` for :data:`DISPERSED`."""
+        return {name: float(value) for name, value in (o.split("=", 1) for o in self.dispersion_overrides(k, seed))}
 
 
 def dispersion_factors(k: int, seed: int = DEFAULT_SEED) -> tuple[float, float, float]:
