@@ -5,10 +5,12 @@ and a worker killed mid-study loses no case and counts none twice."""
 from __future__ import annotations
 
 import csv
+import json
 import os
 import signal
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -21,13 +23,27 @@ RUNS, SEED, CHUNK = 24, 777, 4
 
 
 @pytest.fixture(scope="module")
-def tools_cases(ssp_dir, tools_exe, tmp_path_factory) -> list[dict]:
+def tools_study(ssp_dir, tools_exe, tmp_path_factory) -> Path:
+    """`tools study dispersion`'s output folder for RUNS cases of SEED."""
     out = tmp_path_factory.mktemp("tools_study")
     subprocess.run([str(tools_exe), "study", "dispersion", "--ssp-dir", str(ssp_dir), "--out", str(out),
                     "--dispersion-runs", str(RUNS), "--seed", str(SEED), "--jobs", "2"],
                    check=True, capture_output=True, cwd=tools_exe.parent.parent.parent)
-    with open(out / "dispersion" / "cases.csv", newline="") as f:
+    return out / "dispersion"
+
+
+@pytest.fixture(scope="module")
+def tools_cases(tools_study) -> list[dict]:
+    with open(tools_study / "cases.csv", newline="") as f:
         return list(csv.DictReader(f))
+
+
+def assert_summary_is_tools(statistics: dict, tools_study: Path):
+    """The summary equals results.json's as-drawn `large` statistics exactly."""
+    large = json.loads((tools_study / "results.json").read_text())["large"]
+    assert statistics["wilson_95"] == tuple(large["wilson_95"])
+    del statistics["wilson_95"]
+    assert statistics == large["statistics"]
 
 
 def assert_rows_equal(rows: dict, expected: list[dict]):
@@ -46,7 +62,7 @@ def assert_rows_equal(rows: dict, expected: list[dict]):
                 assert str(ours) == theirs, (k, name, ours, theirs)
 
 
-def test_the_cli_on_a_local_cluster_gives_tools_studys_rows(ssp_dir, tools_cases, tmp_path):
+def test_the_cli_on_a_local_cluster_gives_tools_studys_rows(ssp_dir, tools_cases, tools_study, tmp_path):
     worker_tmp = tmp_path / "worker tmp"
     worker_tmp.mkdir()
     done = subprocess.run([sys.executable, "-m", "airship_cosim", "study", "dispersion", "--runs", str(RUNS),
@@ -57,11 +73,12 @@ def test_the_cli_on_a_local_cluster_gives_tools_studys_rows(ssp_dir, tools_cases
     passes = sum(r["pass"] == "true" for r in tools_cases)
     assert f"{RUNS} cases, {passes} pass" in done.stdout
     assert_rows_equal(study.read(tmp_path / "dispersion.parquet"), tools_cases)
+    assert_summary_is_tools(study.summarize(tmp_path / "dispersion.parquet"), tools_study)
     left = [p.name for p in worker_tmp.iterdir() if p.name.startswith(TEMPORARY_PREFIXES)]
     assert not left, f"the workers left unpacked files: {left}"
 
 
-def test_a_killed_worker_loses_no_case_and_counts_none_twice(ssp, tools_cases, tmp_path):
+def test_a_killed_worker_loses_no_case_and_counts_none_twice(ssp, tools_cases, tools_study, tmp_path):
     from distributed import Client, LocalCluster
 
     killed = {}
@@ -87,3 +104,4 @@ def test_a_killed_worker_loses_no_case_and_counts_none_twice(ssp, tools_cases, t
     assert len(rows["stream"]) == RUNS and sorted(rows["stream"]) == list(range(RUNS))  # each case exactly once
     assert summary.runs == RUNS and summary.passes == sum(r["pass"] == "true" for r in tools_cases)
     assert_rows_equal(rows, tools_cases)
+    assert_summary_is_tools(summary.statistics, tools_study)

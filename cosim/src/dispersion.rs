@@ -2,13 +2,16 @@
 //! independent factors 1 + u, u ~ U[-0.05, +0.05], from a ChaCha8 generator seeded with the
 //! study seed on stream k, and scales the nominal structural mass, structural pitch inertia
 //! and aerodynamic reference area with them. `tools study dispersion` and the Python
-//! bindings draw their cases here, so a case is the same wherever it is flown.
+//! bindings draw their cases here, so a case is the same wherever it is flown, and both sum
+//! their ensembles up with [`Running`].
 
 use rand::distributions::{Distribution as _, Uniform};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
 
 use crate::master::{MasterError, Simulation};
+use crate::stats::{wilson_interval, Welford, Z_95};
 
 /// Drones 2026, 10, 704.
 pub const DEFAULT_SEED: u64 = 20_260_704;
@@ -40,4 +43,37 @@ pub fn nominal(simulation: &Simulation) -> Result<[f64; 3], MasterError> {
         simulation.nominal(component, variable)
     };
     Ok([of(DISPERSED[0])?, of(DISPERSED[1])?, of(DISPERSED[2])?])
+}
+
+/// Ensemble statistics of the terminal state and the pass rate over the first n runs, pushed
+/// in case order (the dispersion study's running summary).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct Running {
+    pub n: u64,
+    pub passes: u64,
+    /// Over the runs that reached the end with finite states.
+    pub terminal_altitude_m: Welford,
+    pub terminal_pitch_deg: Welford,
+}
+
+impl Running {
+    /// The next case: whether it passed, whether it flew to its stop time (no component
+    /// stopped it), its terminal altitude [m] and pitch [deg].
+    pub fn push(&mut self, pass: bool, finished: bool, terminal_altitude_m: f64, terminal_pitch_deg: f64) {
+        self.n += 1;
+        self.passes += u64::from(pass);
+        if finished && terminal_altitude_m.is_finite() && terminal_pitch_deg.is_finite() {
+            self.terminal_altitude_m.push(terminal_altitude_m);
+            self.terminal_pitch_deg.push(terminal_pitch_deg);
+        }
+    }
+
+    pub fn pass_rate(&self) -> f64 {
+        self.passes as f64 / self.n as f64
+    }
+
+    /// The Wilson 95 % interval of the pass rate.
+    pub fn wilson(&self) -> (f64, f64) {
+        wilson_interval(self.passes, self.n, Z_95)
+    }
 }

@@ -7,6 +7,7 @@ pub mod interrupt;
 pub mod master;
 pub mod metrics;
 pub mod ssp;
+pub mod stats;
 mod unpack;
 
 pub use flight::{fly, judge, judge_equilibrium, Columns, Flight, ACCEPTANCE_COLUMNS};

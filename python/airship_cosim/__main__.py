@@ -40,7 +40,10 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out / f"{args.name}.parquet"
     summary = dispersion(ssp, args.runs, out, seed=args.seed, first=args.first, chunk=args.chunk, client=client,
                          workers=args.workers)
-    print(f"{summary.runs} cases, {summary.passes} pass ({summary.pass_rate:.3f}), "
+    low, high = summary.statistics["wilson_95"]
+    altitude = summary.statistics["terminal_altitude_m"]
+    print(f"{summary.runs} cases, {summary.passes} pass ({summary.pass_rate:.3f}, Wilson 95 % [{low:.3f}, {high:.3f}]), "
+          f"terminal altitude mean {altitude['mean']:.2f} m over {altitude['count']} finished; "
           f"{summary.wall_s:.1f} s ({summary.cases_per_s:.2f} cases/s); rows in {summary.path}")
     return 0
 

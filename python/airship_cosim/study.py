@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .master import MasterError
+from . import _native
 from .native import ACCEPTANCE_COLUMNS, DEFAULT_SEED, System, dispersion_factors, judge
 
 #: Kept beyond the acceptance columns: its first sample is the start's static heaviness.
@@ -42,6 +43,8 @@ COLUMNS = (
     ("final_ballast_kg", "float64"), ("failures", "string"), ("structural_mass_factor", "float64"),
     ("pitch_inertia_factor", "float64"), ("aero_area_factor", "float64"), ("start_heaviness_kg", "float64"),
 )
+#: Beyond cases.csv's columns: the run flew to its stop time (no component stopped it).
+EXTRA_COLUMNS = (("finished", "bool_"),)
 
 def fly_case(system: System, k: int, seed: int) -> dict:
     """Dispersion case k of `seed` as drawn, flown and reduced to its cases.csv row."""
@@ -67,6 +70,7 @@ def fly_case(system: System, k: int, seed: int) -> dict:
         "failures": "; ".join([*a["failures"], *([failure] if failure else [])]),
         "structural_mass_factor": factors[0], "pitch_inertia_factor": factors[1], "aero_area_factor": factors[2],
         "start_heaviness_kg": float(flown[HEAVINESS][0]) if len(flown) else math.nan,
+        "finished": failure is None,
     }
     for name, kind in COLUMNS:
         if name not in row:
@@ -86,7 +90,7 @@ def fly_chunk(ssp: str, seed: int, ks: list[int]) -> list[dict]:
 def _schema():
     import pyarrow as pa
 
-    return pa.schema([(name, getattr(pa, kind)()) for name, kind in COLUMNS])
+    return pa.schema([(name, getattr(pa, kind)()) for name, kind in COLUMNS + EXTRA_COLUMNS])
 
 
 class _Progress:
@@ -112,12 +116,15 @@ class _Progress:
 
 @dataclass
 class Summary:
-    """What a study gives back besides its Parquet file."""
+    """What a study gives back besides its Parquet file: `statistics` is the Rust summary of
+    the cases in case order (`tools study dispersion`'s results.json `large.statistics` and
+    `wilson_95`, from `cosim/src/dispersion.rs`)."""
     runs: int
     passes: int
     path: Path
     wall_s: float
     chunks_rerun: int
+    statistics: dict
 
     @property
     def pass_rate(self) -> float:
@@ -177,12 +184,22 @@ def dispersion(ssp, runs: int, out, seed: int = DEFAULT_SEED, first: int = 0, ch
         if owned:
             client.close()
             cluster.close()
-    return Summary(runs=runs, passes=passes, path=out, wall_s=time.perf_counter() - started, chunks_rerun=reruns)
+    wall_s = time.perf_counter() - started
+    return Summary(runs=runs, passes=passes, path=out, wall_s=wall_s, chunks_rerun=reruns, statistics=summarize(out))
 
 
-def read(path) -> dict[str, np.ndarray]:
-    """The rows of a study's Parquet file in case order, as NumPy arrays by column."""
+def summarize(path) -> dict:
+    """The running summary of a study's rows, in case order, by the Rust definition."""
+    rows = read(path, ["stream", "pass", "finished", "terminal_altitude_m", "terminal_pitch_deg"])
+    as_bytes = lambda name: np.ascontiguousarray(rows[name], dtype=np.float64).tobytes()  # noqa: E731
+    return _native.dispersion_summary([bool(p) for p in rows["pass"]], [bool(f) for f in rows["finished"]],
+                                      as_bytes("terminal_altitude_m"), as_bytes("terminal_pitch_deg"))
+
+
+def read(path, columns=None) -> dict[str, np.ndarray]:
+    """The rows of a study's Parquet file in case order, as NumPy arrays by column (`columns`,
+    default all of them)."""
     import pyarrow.parquet as pq
 
-    table = pq.read_table(path).sort_by("stream")
+    table = pq.read_table(path, columns=columns).sort_by("stream")
     return {name: table.column(name).to_numpy(zero_copy_only=False) for name in table.column_names}

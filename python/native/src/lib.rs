@@ -156,6 +156,36 @@ fn dispersion_factors(k: u64, seed: u64) -> [f64; 3] {
     dispersion::draw(seed, k)
 }
 
+/// The dispersion study's summary of cases given in case order: whether each passed, whether
+/// it flew to its stop time, its terminal altitude and pitch (float64 bytes): a dict of the
+/// running statistics (`n`, `passes`, the terminal Welford moments) and `wilson_95`.
+#[pyfunction]
+fn dispersion_summary<'py>(
+    py: Python<'py>,
+    passes: Vec<bool>,
+    finished: Vec<bool>,
+    terminal_altitude_m: &[u8],
+    terminal_pitch_deg: &[u8],
+) -> PyResult<Bound<'py, PyAny>> {
+    let (altitude, pitch) = (from_bytes("terminal_altitude_m", terminal_altitude_m)?, from_bytes("terminal_pitch_deg", terminal_pitch_deg)?);
+    let n = passes.len();
+    if finished.len() != n || altitude.len() != n || pitch.len() != n {
+        return Err(MasterError::new_err(format!(
+            "{n} pass flags, {} finished flags, {} terminal altitudes and {} pitches: one of each per case",
+            finished.len(),
+            altitude.len(),
+            pitch.len()
+        )));
+    }
+    let mut running = dispersion::Running::default();
+    for k in 0..n {
+        running.push(passes[k], finished[k], altitude[k], pitch[k]);
+    }
+    let summary = python(py, &running)?;
+    summary.set_item("wilson_95", running.wilson())?;
+    Ok(summary)
+}
+
 fn recorded_columns(names: Vec<String>, time: &[u8], values: Vec<Vec<u8>>) -> PyResult<Columns> {
     let time_s = from_bytes("time", time)?;
     let values = names.iter().zip(&values).map(|(name, v)| from_bytes(name, v)).collect::<PyResult<Vec<_>>>()?;
@@ -188,6 +218,7 @@ fn _native(module: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = module.py();
     module.add_class::<System>()?;
     module.add_function(wrap_pyfunction!(dispersion_factors, module)?)?;
+    module.add_function(wrap_pyfunction!(dispersion_summary, module)?)?;
     module.add_function(wrap_pyfunction!(judge, module)?)?;
     module.add_function(wrap_pyfunction!(judge_equilibrium, module)?)?;
     module.add("MasterError", py.get_type::<MasterError>())?;

@@ -6,7 +6,7 @@ use anyhow::Result;
 
 use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, Claim, Kind, Summary, Verdict, EFFECT_SIZE};
-use super::stats::{spread, spread_of};
+use airship_cosim::stats::{spread, spread_of};
 use super::Context;
 use airship_cosim::metrics::{SETTLING_BAND_DEG, TARGET_PITCH_DEG};
 use airship_cosim::Flight;

@@ -14,7 +14,6 @@ mod noise;
 mod nominal;
 mod report;
 mod spectrum;
-mod stats;
 mod tracking;
 mod trim;
 

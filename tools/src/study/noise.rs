@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use super::cases::{self, Case, Controller, Outcome, Systems};
 use super::report::{Claim, Summary, Verdict};
-use super::stats::{ecdf, wilson_interval, Distribution, Z_95};
+use airship_cosim::stats::{ecdf, wilson_interval, Distribution, Z_95};
 use super::tracking::TrackingCharts;
 use super::Context;
 use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};

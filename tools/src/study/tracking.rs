@@ -4,7 +4,7 @@
 
 use plotters::style::RGBColor;
 
-use super::stats::ecdf;
+use airship_cosim::stats::ecdf;
 use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
 use crate::plot::{Chart, Stroke, RED};
 

@@ -10,7 +10,8 @@ use airship_cosim::metrics::{MAX_ABS_ALTITUDE_M, MAX_ABS_PITCH_DEG};
 use airship_cosim::Flight;
 use crate::plot::Points;
 use crate::study::cases::{Case, Outcome, OutcomesCsv, Systems};
-use crate::study::stats::{wilson_interval, Distribution, SampleStatistics, Welford, Z_95};
+pub(super) use airship_cosim::dispersion::Running;
+use airship_cosim::stats::{wilson_interval, Distribution, SampleStatistics, Z_95};
 use crate::study::trim::Trim;
 use crate::study::Context;
 
@@ -25,35 +26,6 @@ impl Band {
     pub(super) fn push(&mut self, r: &Reduced) {
         self.altitude_m.push_series(&r.altitude_m);
         self.pitch_deg.push_series(&r.pitch_deg);
-    }
-}
-
-/// Ensemble statistics of the terminal state and the pass rate over the first n runs.
-#[derive(Clone, Copy, Default, Serialize)]
-pub(super) struct Running {
-    pub(super) n: u64,
-    pub(super) passes: u64,
-    /// Over the runs that reached the end with finite states.
-    pub(super) terminal_altitude_m: Welford,
-    pub(super) terminal_pitch_deg: Welford,
-}
-
-impl Running {
-    pub(super) fn push(&mut self, o: &Outcome) {
-        self.n += 1;
-        self.passes += u64::from(o.acceptance.pass);
-        if o.failure.is_none() && o.terminal_altitude_m.is_finite() && o.terminal_pitch_deg.is_finite() {
-            self.terminal_altitude_m.push(o.terminal_altitude_m);
-            self.terminal_pitch_deg.push(o.terminal_pitch_deg);
-        }
-    }
-
-    pub(super) fn pass_rate(&self) -> f64 {
-        self.passes as f64 / self.n as f64
-    }
-
-    pub(super) fn wilson(&self) -> (f64, f64) {
-        wilson_interval(self.passes, self.n, Z_95)
     }
 }
 
@@ -150,7 +122,7 @@ impl Ensemble {
             self.drawn.push(Drawn { altitude_m: every(&r.altitude_m), pitch_deg: every(&r.pitch_deg) });
         }
         let o = &r.outcome;
-        self.running.push(o);
+        self.running.push(o.acceptance.pass, o.failure.is_none(), o.terminal_altitude_m, o.terminal_pitch_deg);
         self.convergence.push(self.running);
         let mut extra = vec![factors[0], factors[1], factors[2], r.start_heaviness_kg];
         if let Some(t) = trim {

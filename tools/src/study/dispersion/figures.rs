@@ -7,7 +7,7 @@ use super::ensemble::{Band, Drawn, Ensemble, Interval, Running};
 use super::{Variant, HALF_WIDTH};
 use airship_cosim::metrics::{TARGET_ALTITUDE_M, TARGET_PITCH_DEG};
 use crate::plot::{Chart, Points, Shape, Sheet, Stroke, BLUE, GREEN, GREY, ORANGE, PURPLE, SKY};
-use crate::study::stats::{wilson_interval, SampleStatistics, Welford, Z_95};
+use airship_cosim::stats::{wilson_interval, SampleStatistics, Welford, Z_95};
 use crate::study::tracking::TrackingCharts;
 
 /// Altitude and pitch of one variant's ensemble: mean, +-1 standard deviation band and, for

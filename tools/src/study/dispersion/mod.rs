@@ -30,7 +30,7 @@ use serde::Serialize;
 
 use super::cases::{self, Case, CaseSeed, Controller, OutcomesCsv, Systems};
 use super::report::{self, Claim, Kind, Rerun, Summary, Tolerance, Verdict};
-use super::stats::{Welford, Z_95};
+use airship_cosim::stats::{Welford, Z_95};
 use super::trim::{NominalStart, Trim, WeighOff, RESERVE_KG};
 use super::Context;
 use airship_cosim::metrics::MAX_ALTITUDE_ERROR_M;

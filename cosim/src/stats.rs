@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use airship_cosim::metrics::percentile;
+use crate::metrics::percentile;
 
 /// z of a two-sided 95 % normal interval.
 pub const Z_95: f64 = 1.959963984540054;
