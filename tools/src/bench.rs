@@ -15,6 +15,10 @@
 //! 6. Peak resident memory (wait4's ru_maxrss, through GNU time) of one `tools run` and of the
 //!    2000-case dispersion study (`tools study dispersion`, or, where that command is missing
 //!    or fails, a loop of as many missions keeping only their streamed metrics).
+//! 7. The native engine from Python (our master in-process, `airship_cosim._native`) against
+//!    `tools run` and against the fmpy engine of section 2.
+//! 8. The dispersion study on Dask (`python -m airship_cosim study`'s code) with 1 and 2 local
+//!    worker processes, in cases per second, against the rayon pools of section 4.
 //!
 //! Timings are the fastest of `--repeats` runs (wall clock, with the thread's CPU time beside
 //! it); the load average is printed with them, since other work on the cores slows every
@@ -56,7 +60,10 @@ pub struct BenchArgs {
     /// Cases of the dispersion study whose peak memory is measured (0: leave it out).
     #[arg(long, default_value_t = 2000)]
     study_runs: usize,
-    /// Leave out the Python peers (fmpy, libcosimpy).
+    /// Dispersion cases per LocalCluster size in the Dask measurement (0: leave it out).
+    #[arg(long, default_value_t = 32)]
+    dask_cases: usize,
+    /// Leave out the Python peers (fmpy, libcosimpy, the native engine, Dask).
     #[arg(long)]
     no_python: bool,
     /// Internal (the memory probe without the study): fly this many missions on 2 threads
@@ -186,13 +193,54 @@ def timed(t):
     best = None
     for _ in range(repeats):
         start = time.perf_counter()
-        rows = simulate_ssp(ssp, stop_time=t, record_interval=0.1)
+        rows = simulate_ssp(ssp, stop_time=t, record_interval=0.1, engine="fmpy")
         elapsed = time.perf_counter() - start
         best = elapsed if best is None else min(best, elapsed)
     return best, rows
 setup, _ = timed(0.01)
 run, rows = timed(stop)
 print(json.dumps({"setup": setup, "run": run, "altitude": float(rows["airship.altitude"][-1])}))
+"#;
+
+/// The native engine (our master in the Python process, `airship_cosim._native`): the whole
+/// `simulate_ssp` call (opening the system, the run, the NumPy array) and a run on a system
+/// already open, every output recorded every 0.1 s.
+const NATIVE_SCRIPT: &str = r#"
+import json, sys, time
+from airship_cosim import System, simulate_ssp
+ssp, repeats = sys.argv[1], int(sys.argv[2])
+def fastest(f):
+    best = None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        rows = f()
+        elapsed = time.perf_counter() - start
+        best = elapsed if best is None else min(best, elapsed)
+    return best, rows
+whole, rows = fastest(lambda: simulate_ssp(ssp))
+with System(ssp) as system:
+    run, _ = fastest(lambda: system.simulate())
+print(json.dumps({"whole": whole, "run": run, "altitude": float(rows["airship.altitude"][-1])}))
+"#;
+
+/// The dispersion study on Dask (`airship_cosim.study`) on LocalClusters of 1 and 2 worker
+/// processes: cases per second once every worker has flown a warm-up case.
+const DASK_SCRIPT: &str = r#"
+import json, os, sys, tempfile
+from distributed import Client, LocalCluster
+from airship_cosim import study
+ssp, cases = sys.argv[1], int(sys.argv[2])
+rates = {}
+with tempfile.TemporaryDirectory(prefix="airship-cosim-bench-") as scratch:
+    for workers in (1, 2):
+        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+                Client(cluster) as client:
+            study.dispersion(ssp, workers, os.path.join(scratch, "warm.parquet"), first=cases, chunk=1, client=client,
+                             progress=False)
+            done = study.dispersion(ssp, cases, os.path.join(scratch, "cases.parquet"), chunk=max(1, cases // (2 * workers)),
+                                    client=client, progress=False)
+            rates[str(workers)] = done.cases_per_s
+print(json.dumps(rates))
 "#;
 
 /// libcosimpy on the same .ssp: loading timed apart from stepping; once without observers
@@ -394,6 +442,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     });
 
     // 2. and 3. the Python masters.
+    let mut fmpy_per_mission = None;
     if args.no_python {
         println!("\n2./3. Python peers left out (--no-python)");
     } else {
@@ -407,6 +456,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         )?;
         let (setup, run) = (number(&fmpy, "setup")?, number(&fmpy, "run")?);
         let fmpy_mission = (run - setup) / (fmpy_stop - 0.01) * mission_s;
+        fmpy_per_mission = Some(fmpy_mission);
         let ratio = fmpy_mission / fmi.wall_s;
         println!(
             "\n2. fmpy master: {run:.2} s for {fmpy_stop} s (setup {setup:.3} s excluded) -> {fmpy_mission:.1} s per {mission_s} s mission"
@@ -493,6 +543,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         println!("   {threads} thread(s): {rate:.2} missions/s, {cpu:.3} s CPU per mission, {cores:.2} cores busy");
     }
     let scaling = best[1].0 / best[0].0;
+    let rayon_rates = (best[0].0, best[1].0);
     println!("   2 threads / 1 thread = {scaling:.2} in missions per second");
     verdicts.push(Verdict {
         what: "missions/s, 2 threads / 1 thread".into(),
@@ -539,6 +590,10 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         verdicts.push(study_memory(&exe, args, &path("study"))?);
     }
 
+    if !args.no_python {
+        verdicts.extend(python_engines(&exe, args, &path("tools_run.csv"), fmpy_per_mission, rayon_rates)?);
+    }
+
     println!("\n| measurement | measured | target | met |\n|---|---|---|---|");
     for v in &verdicts {
         let met = match v.met {
@@ -550,6 +605,82 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     }
     println!("\nload average at the end: {}", load_average());
     Ok(())
+}
+
+/// 7. The native engine from Python against `tools run` (the whole process, CSV written) and
+/// the fmpy engine; 8. the dispersion study on Dask with 1 and 2 local workers against the
+/// rayon pools of section 4 (`rayon_rates`: missions/s on 1 and 2 threads).
+fn python_engines(
+    exe: &Path,
+    args: &BenchArgs,
+    csv: &str,
+    fmpy_per_mission: Option<f64>,
+    rayon_rates: (f64, f64),
+) -> Result<Vec<Verdict>> {
+    let mut verdicts = Vec::new();
+    let repeats = args.repeats.max(1);
+    let tools_run = fastest(repeats, || {
+        let status = Command::new(exe).args(["run".as_ref(), args.ssp.as_os_str(), "--out".as_ref(), csv.as_ref()]).output()?;
+        if !status.status.success() {
+            bail!("tools run failed: {}", String::from_utf8_lossy(&status.stderr).trim());
+        }
+        Ok(())
+    })?;
+    let native = python_json(&args.python, NATIVE_SCRIPT, &[args.ssp.display().to_string(), repeats.to_string()])?;
+    let (whole, run) = (number(&native, "whole")?, number(&native, "run")?);
+    let ratio = whole / tools_run.wall_s;
+    println!(
+        "\n7. native engine (Python, our master in-process): simulate_ssp {whole:.3} s (open, run, array), {run:.3} s on an open System; \
+         `tools run` (process, CSV written) {:.3} s -> native / tools run = {ratio:.2}",
+        tools_run.wall_s
+    );
+    verdicts.push(Verdict {
+        what: "Python native engine / `tools run`, nominal mission".into(),
+        measured: format!("{ratio:.2} ({whole:.3} s vs {:.3} s; {run:.3} s on an open System)", tools_run.wall_s),
+        target: "<= 1.15",
+        met: Some(ratio <= 1.15),
+    });
+    if let Some(fmpy) = fmpy_per_mission {
+        // both without their setup (unpacking, loading): the fmpy time of section 2 excludes it
+        let speedup = fmpy / run;
+        println!(
+            "   fmpy engine / native engine = {speedup:.0} ({fmpy:.1} s vs {run:.3} s per mission, setup excluded; {:.0} with the native setup)",
+            fmpy / whole
+        );
+        verdicts.push(Verdict {
+            what: "fmpy engine / native engine, per mission (setup excluded)".into(),
+            measured: format!("{speedup:.0} ({fmpy:.1} s vs {run:.3} s)"),
+            target: ">= 25",
+            met: Some(speedup >= 25.0),
+        });
+    }
+    if args.dask_cases > 0 {
+        let rates = python_json(&args.python, DASK_SCRIPT, &[args.ssp.display().to_string(), args.dask_cases.to_string()])?;
+        let (one, two) = (number(&rates, "1")?, number(&rates, "2")?);
+        println!(
+            "\n8. dispersion on Dask, {} cases (load average {}): 1 worker {one:.2} cases/s, 2 workers {two:.2} cases/s \
+             (2 / 1 = {:.2}); rayon 1 thread {:.2}, 2 threads {:.2} missions/s (Dask 2 / rayon 2 = {:.2})",
+            args.dask_cases,
+            load_average(),
+            two / one,
+            rayon_rates.0,
+            rayon_rates.1,
+            two / rayon_rates.1
+        );
+        verdicts.push(Verdict {
+            what: "Dask, 2 workers / 1 worker, cases/s".into(),
+            measured: format!("{:.2} ({two:.2} vs {one:.2} cases/s)", two / one),
+            target: ">= 1.8",
+            met: Some(two / one >= 1.8),
+        });
+        verdicts.push(Verdict {
+            what: "Dask 2 workers / rayon 2 threads".into(),
+            measured: format!("{:.2} ({two:.2} cases/s vs {:.2} missions/s)", two / rayon_rates.1, rayon_rates.1),
+            target: ">= 0.9",
+            met: Some(two / rayon_rates.1 >= 0.9),
+        });
+    }
+    Ok(verdicts)
 }
 
 /// Peak memory of the dispersion study (`tools study dispersion` with `--study-runs` cases),
