@@ -1,6 +1,7 @@
 """The dispersion study on Dask (`python -m airship_cosim study dispersion`, study.py): its rows
 equal `tools study dispersion`'s cases.csv value for value for the same seed and case indices,
-and a worker killed mid-study loses no case and counts none twice."""
+its summary equals results.json's, and a worker killed mid-study loses no case and counts
+none twice."""
 
 from __future__ import annotations
 
@@ -19,7 +20,8 @@ from airship_cosim import study
 from conftest import TEMPORARY_PREFIXES
 from test_system import ssp  # noqa: F401 (a fixture)
 
-RUNS, SEED, CHUNK = 24, 777, 4
+# The issue's check: 200 cases, a worker killed mid-study. The CLI run flies the first CLI_RUNS.
+RUNS, CLI_RUNS, SEED, CHUNK = 200, 24, 777, 8
 
 
 @pytest.fixture(scope="module")
@@ -62,18 +64,17 @@ def assert_rows_equal(rows: dict, expected: list[dict]):
                 assert str(ours) == theirs, (k, name, ours, theirs)
 
 
-def test_the_cli_on_a_local_cluster_gives_tools_studys_rows(ssp_dir, tools_cases, tools_study, tmp_path):
+def test_the_cli_on_a_local_cluster_gives_tools_studys_rows(ssp_dir, tools_cases, tmp_path):
     worker_tmp = tmp_path / "worker tmp"
     worker_tmp.mkdir()
-    done = subprocess.run([sys.executable, "-m", "airship_cosim", "study", "dispersion", "--runs", str(RUNS),
-                           "--seed", str(SEED), "--chunk", str(CHUNK), "--workers", "2",
+    done = subprocess.run([sys.executable, "-m", "airship_cosim", "study", "dispersion", "--runs", str(CLI_RUNS),
+                           "--seed", str(SEED), "--chunk", str(CHUNK // 2), "--workers", "2",
                            "--ssp-dir", str(ssp_dir), "--out", str(tmp_path)],
                           capture_output=True, text=True, env={**os.environ, "TMPDIR": str(worker_tmp)})
     assert done.returncode == 0, done.stderr
-    passes = sum(r["pass"] == "true" for r in tools_cases)
-    assert f"{RUNS} cases, {passes} pass" in done.stdout
-    assert_rows_equal(study.read(tmp_path / "dispersion.parquet"), tools_cases)
-    assert_summary_is_tools(study.summarize(tmp_path / "dispersion.parquet"), tools_study)
+    passes = sum(r["pass"] == "true" for r in tools_cases[:CLI_RUNS])
+    assert f"{CLI_RUNS} cases, {passes} pass" in done.stdout
+    assert_rows_equal(study.read(tmp_path / "dispersion.parquet"), tools_cases[:CLI_RUNS])
     left = [p.name for p in worker_tmp.iterdir() if p.name.startswith(TEMPORARY_PREFIXES)]
     assert not left, f"the workers left unpacked files: {left}"
 
