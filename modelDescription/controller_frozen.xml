@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="controller_frozen" guid="{50c4bca6-f77c-8b89-a14c-8af8b1fb6bb4}" description="Frozen-inertia mission controller of the cargo airship (paper Algorithm 1, fair ablation): identical to controller_vpa except that the inverse dynamics uses I_yy = 6.674e5 kg m2 and no inertia-rate term. 50 Hz." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="controller_frozen" guid="{eaca61d1-0129-f605-5764-5bfe0a8d4608}" description="Frozen-inertia mission controller of the cargo airship (paper Algorithm 1, fair ablation): identical to controller_vpa except that the inverse dynamics uses I_yy = 6.674e5 kg m2 and no inertia-rate term. 50 Hz." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="controller_frozen" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="m2">
       <BaseUnit m="2"/>
@@ -223,186 +226,200 @@
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="gnss_velocity_forward" valueReference="40" description="GNSS horizontal ground velocity along the heading (sensors)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="vertical_acceleration" valueReference="40" description="Vertical acceleration, up positive, gravity removed (sensors, accelerometer)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="gnss_velocity_right" valueReference="41" description="GNSS horizontal ground velocity to the right of the heading (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="gnss_velocity_forward" valueReference="41" description="GNSS horizontal ground velocity along the heading (sensors)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="ahrs_roll" valueReference="42" description="AHRS roll angle phi (sensors)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="gnss_velocity_right" valueReference="42" description="GNSS horizontal ground velocity to the right of the heading (sensors)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="ahrs_pitch" valueReference="43" description="AHRS pitch angle theta, positive nose up (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="ahrs_roll" valueReference="43" description="AHRS roll angle phi (sensors)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="gyro_p" valueReference="44" description="Gyro body roll rate p (sensors)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="ahrs_pitch" valueReference="44" description="AHRS pitch angle theta, positive nose up (sensors)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 46 -->
-    <ScalarVariable name="gyro_q" valueReference="45" description="Gyro body pitch rate q, positive nose up (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="gyro_p" valueReference="45" description="Gyro body roll rate p (sensors)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="gyro_r" valueReference="46" description="Gyro body yaw rate r (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="gyro_q" valueReference="46" description="Gyro body pitch rate q, positive nose up (sensors)" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 48 -->
-    <ScalarVariable name="tank_level_front" valueReference="47" description="Front tank water level (sensors)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="gyro_r" valueReference="47" description="Gyro body yaw rate r (sensors)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 49 -->
-    <ScalarVariable name="tank_level_middle" valueReference="48" description="Middle tank water level (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="tank_level_front" valueReference="48" description="Front tank water level (sensors)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="tank_level_rear" valueReference="49" description="Rear tank water level (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="tank_level_middle" valueReference="49" description="Middle tank water level (sensors)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 51 -->
-    <ScalarVariable name="load_cell_force" valueReference="50" description="Cargo load-cell force, positive while the cargo hangs on it (sensors)" causality="input" variability="continuous">
-      <Real unit="N" start="9773.12106365"/>
+    <ScalarVariable name="tank_level_rear" valueReference="50" description="Rear tank water level (sensors)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 52 -->
-    <ScalarVariable name="pump_speed_measured" valueReference="51" description="Pump speed, tachometer (sensors)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    <ScalarVariable name="load_cell_force" valueReference="51" description="Cargo load-cell force, positive while the cargo hangs on it (sensors)" causality="input" variability="continuous">
+      <Real unit="N" start="9773.12106365"/>
     </ScalarVariable>
     <!-- Index 53 -->
-    <ScalarVariable name="valve_front_position" valueReference="52" description="Front drain-valve position feedback, 0..1 (sensors)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="pump_speed_measured" valueReference="52" description="Pump speed, tachometer (sensors)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
     <!-- Index 54 -->
-    <ScalarVariable name="valve_middle_position" valueReference="53" description="Middle drain-valve position feedback, 0..1 (sensors)" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="intake_flow" valueReference="53" description="Intake flow in the pump line, flow meter (sensors)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 55 -->
-    <ScalarVariable name="valve_rear_position" valueReference="54" description="Rear drain-valve position feedback, 0..1 (sensors)" causality="input" variability="continuous">
+    <ScalarVariable name="valve_front_position" valueReference="54" description="Front drain-valve position feedback, 0..1 (sensors)" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- Index 56 -->
-    <ScalarVariable name="static_pressure" valueReference="55" description="Ambient static pressure (sensors)" causality="input" variability="continuous">
-      <Real unit="Pa" start="100725.77656192872"/>
+    <ScalarVariable name="valve_middle_position" valueReference="55" description="Middle drain-valve position feedback, 0..1 (sensors)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- Index 57 -->
-    <ScalarVariable name="outside_air_temperature" valueReference="56" description="Outside-air temperature (sensors)" causality="input" variability="continuous">
-      <Real unit="K" start="287.825"/>
+    <ScalarVariable name="valve_rear_position" valueReference="56" description="Rear drain-valve position feedback, 0..1 (sensors)" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- Index 58 -->
-    <ScalarVariable name="lifting_gas_temperature" valueReference="57" description="Lifting-gas temperature, envelope thermistors (sensors)" causality="input" variability="continuous">
-      <Real unit="K" start="287.825"/>
+    <ScalarVariable name="static_pressure" valueReference="57" description="Ambient static pressure (sensors)" causality="input" variability="continuous">
+      <Real unit="Pa" start="100725.77656192872"/>
     </ScalarVariable>
     <!-- Index 59 -->
-    <ScalarVariable name="pump_speed_cmd" valueReference="58" description="Pump speed command (to sbs pump_speed_cmd), 0..pump_rated_speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="outside_air_temperature" valueReference="58" description="Outside-air temperature (sensors)" causality="input" variability="continuous">
+      <Real unit="K" start="287.825"/>
     </ScalarVariable>
     <!-- Index 60 -->
-    <ScalarVariable name="valve_front_cmd" valueReference="59" description="Front drain-valve opening command (to sbs valve_front_cmd), 0..1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="lifting_gas_temperature" valueReference="59" description="Lifting-gas temperature, envelope thermistors (sensors)" causality="input" variability="continuous">
+      <Real unit="K" start="287.825"/>
     </ScalarVariable>
     <!-- Index 61 -->
-    <ScalarVariable name="valve_middle_cmd" valueReference="60" description="Middle drain-valve opening command (to sbs valve_middle_cmd), 0..1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="pump_speed_cmd" valueReference="60" description="Pump speed command (to sbs pump_speed_cmd), 0..pump_rated_speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- Index 62 -->
-    <ScalarVariable name="valve_rear_cmd" valueReference="61" description="Rear drain-valve opening command (to sbs valve_rear_cmd), 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="valve_front_cmd" valueReference="61" description="Front drain-valve opening command (to sbs valve_front_cmd), 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 63 -->
-    <ScalarVariable name="fill_split" valueReference="62" description="Share of the side-tank fill going to the front tank (to sbs fill_split), 0..1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="valve_middle_cmd" valueReference="62" description="Middle drain-valve opening command (to sbs valve_middle_cmd), 0..1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 64 -->
-    <ScalarVariable name="cargo_release" valueReference="63" description="Cargo release command (to airship), latched true from the start of phase 2" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="valve_rear_cmd" valueReference="63" description="Rear drain-valve opening command (to sbs valve_rear_cmd), 0..1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 65 -->
-    <ScalarVariable name="mission_phase" valueReference="64" description="Mission phase: 1 DESCENT, 2 BALANCE, 3 TRIM, 4 CLIMB" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="fill_split" valueReference="64" description="Share of the side-tank fill going to the front tank (to sbs fill_split), 0..1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 66 -->
-    <ScalarVariable name="phase_time" valueReference="65" description="Time since the current phase began" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="cargo_release" valueReference="65" description="Cargo release command (to airship), latched true from the start of phase 2" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="ballast_flow_request" valueReference="66" description="Net ballast flow the vertical channel asks for (positive intake, negative drainage)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/s"/>
+    <ScalarVariable name="mission_phase" valueReference="66" description="Mission phase: 1 DESCENT, 2 BALANCE, 3 TRIM, 4 CLIMB" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="pitch_moment_request" valueReference="67" description="Pitch moment request M_y,req of the inverse dynamics (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="phase_time" valueReference="67" description="Time since the current phase began" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="drain_front_request" valueReference="68" description="Allocated front drain flow (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ballast_flow_request" valueReference="68" description="Net ballast flow the vertical channel asks for (positive intake, negative drainage)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/s"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="drain_rear_request" valueReference="69" description="Allocated rear drain flow (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m3/s" displayUnit="L/s"/>
+    <ScalarVariable name="pitch_moment_request" valueReference="69" description="Pitch moment request M_y,req of the inverse dynamics (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="achieved_drain_flow" valueReference="70" description="Total drain flow achieved by the allocation, first row of A Q" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drain_front_request" valueReference="70" description="Allocated front drain flow (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="L/s"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="achieved_pitch_moment" valueReference="71" description="Pitch moment achieved by the allocation, second row of A Q" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="drain_rear_request" valueReference="71" description="Allocated rear drain flow (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/s"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="allocation_residual" valueReference="72" description="Weighted allocation residual ||W (A Q - w_req)|| (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="achieved_drain_flow" valueReference="72" description="Total drain flow achieved by the allocation, first row of A Q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/s"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="allocation_saturated" valueReference="73" description="Some drain flow is held by a bound the allocation optimum presses against" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="achieved_pitch_moment" valueReference="73" description="Pitch moment achieved by the allocation, second row of A Q" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="valve_capacity_saturated" valueReference="74" description="Some drain would need more than its fully open valve delivers" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="allocation_residual" valueReference="74" description="Weighted allocation residual ||W (A Q - w_req)|| (phase 4, else 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="input_fault" valueReference="75" description="The inputs of the last sample were rejected; the safe command (pump stopped, valves shut) is out" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="allocation_saturated" valueReference="75" description="Some drain flow is held by a bound the allocation optimum presses against" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="altitude_estimate" valueReference="76" description="Estimated altitude: barometric, its bias removed against the GNSS" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="valve_capacity_saturated" valueReference="76" description="Some drain would need more than its fully open valve delivers" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="heaviness_estimate" valueReference="77" description="Estimated static heaviness: air-data buoyancy model corrected by the vertical observer (positive = heavy)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="input_fault" valueReference="77" description="The inputs of the last sample were rejected; the safe command (pump stopped, valves shut) is out" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="mass_estimate" valueReference="78" description="Estimated total mass: design data plus measured water and cargo" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="altitude_estimate" valueReference="78" description="Estimated altitude: barometric, its bias removed against the GNSS, filtered with the accelerometer" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="cg_x_estimate" valueReference="79" description="Estimated CG x from O_b, body axes" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="climb_rate_estimate" valueReference="79" description="Estimated climb rate dh/dt, positive up: the baro/accelerometer filter's" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="cg_z_estimate" valueReference="80" description="Estimated CG z from O_b, body axes (down)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="pitch_rate_estimate" valueReference="80" description="Estimated body pitch rate q: the gyro's, low-passed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="inertia_yy_estimate" valueReference="81" description="Estimated I_yy about O_b" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2"/>
+    <ScalarVariable name="heaviness_estimate" valueReference="81" description="Estimated static heaviness: air-data buoyancy model corrected by the vertical observer (positive = heavy)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="inertia_yy_rate_estimate" valueReference="82" description="Estimated dI_yy/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="kg.m2/s"/>
+    <ScalarVariable name="mass_estimate" valueReference="82" description="Estimated total mass: design data plus measured water and cargo" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="pitch_moment_estimate" valueReference="83" description="Observed persisting pitching moment about O_b besides gravity (nose up positive)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cg_x_estimate" valueReference="83" description="Estimated CG x from O_b, body axes" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 85 -->
+    <ScalarVariable name="cg_z_estimate" valueReference="84" description="Estimated CG z from O_b, body axes (down)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 86 -->
+    <ScalarVariable name="inertia_yy_estimate" valueReference="85" description="Estimated I_yy about O_b" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- Index 87 -->
+    <ScalarVariable name="inertia_yy_rate_estimate" valueReference="86" description="Estimated dI_yy/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2/s"/>
+    </ScalarVariable>
+    <!-- Index 88 -->
+    <ScalarVariable name="pitch_moment_estimate" valueReference="87" description="Observed persisting pitching moment about O_b besides gravity (nose up positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
@@ -427,10 +444,12 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
@@ -455,6 +474,10 @@
       <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sensors" guid="{05ca4122-338c-3b3f-f69b-4a8fb4d3a042}" description="Sensors of the cargo airship's flight computer: barometric and GNSS altitude, GNSS climb rate, AHRS attitude, gyro rates, vertical accelerometer, tank levels, cargo load cell, pump tachometer, valve position feedback, air data and lifting-gas temperature, each with its own update rate, lag, latency, noise, bias and resolution; ideal = true passes the truth through unchanged." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sensors" guid="{c9cdd09e-8165-ab73-001c-dcb84e53ab6a}" description="Sensors of the cargo airship's flight computer: barometric and GNSS altitude, GNSS climb rate, AHRS attitude, gyro rates, vertical accelerometer, tank levels, cargo load cell, pump tachometer, valve position feedback, air data and lifting-gas temperature, each with its own update rate, lag, latency, noise, bias and resolution; ideal = true passes the truth through unchanged." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sensors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -23,6 +23,10 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="L/s" factor="1000.0"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -169,257 +173,276 @@
       <Real unit="rad/s" displayUnit="rpm" start="0.010471975511965976" min="0.0"/>
     </ScalarVariable>
     <!-- Index 32 -->
-    <ScalarVariable name="valve_position_update_period" valueReference="31" description="Valve position feedback (potentiometer, 10-bit) update period" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.01" min="0.0001"/>
-    </ScalarVariable>
-    <!-- Index 33 -->
-    <ScalarVariable name="valve_position_noise" valueReference="32" description="Valve position white noise, standard deviation per sample (readings limited to 0..1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.002" min="0.0"/>
-    </ScalarVariable>
-    <!-- Index 34 -->
-    <ScalarVariable name="valve_position_quantum" valueReference="33" description="Valve position resolution (1/1024; 0: not quantised)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0009765625" min="0.0"/>
-    </ScalarVariable>
-    <!-- Index 35 -->
-    <ScalarVariable name="static_pressure_update_period" valueReference="34" description="Static pressure sensor (air data, 0.1 hPa class) update period" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="intake_flow_update_period" valueReference="31" description="Intake flow meter (electromagnetic, in the pump line) update period" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.1" min="0.0001"/>
     </ScalarVariable>
+    <!-- Index 33 -->
+    <ScalarVariable name="intake_flow_lag_time_constant" valueReference="32" description="Intake flow meter damping (first-order lag time constant; 0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.2" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 34 -->
+    <ScalarVariable name="intake_flow_noise" valueReference="33" description="Intake flow meter white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/s" displayUnit="L/s" start="2e-5" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 35 -->
+    <ScalarVariable name="intake_flow_bias" valueReference="34" description="Intake flow meter zero offset, standard deviation (turn-on)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/s" displayUnit="L/s" start="3e-5" min="0.0"/>
+    </ScalarVariable>
     <!-- Index 36 -->
-    <ScalarVariable name="static_pressure_noise" valueReference="35" description="Static pressure white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="2.0" min="0.0"/>
+    <ScalarVariable name="valve_position_update_period" valueReference="35" description="Valve position feedback (potentiometer, 10-bit) update period" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.01" min="0.0001"/>
     </ScalarVariable>
     <!-- Index 37 -->
-    <ScalarVariable name="static_pressure_bias" valueReference="36" description="Static pressure turn-on bias, standard deviation (0.1 hPa)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="10.0" min="0.0"/>
+    <ScalarVariable name="valve_position_noise" valueReference="36" description="Valve position white noise, standard deviation per sample (readings limited to 0..1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.002" min="0.0"/>
     </ScalarVariable>
     <!-- Index 38 -->
-    <ScalarVariable name="static_pressure_quantum" valueReference="37" description="Static pressure resolution (0.01 hPa; 0: not quantised)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" start="1.0" min="0.0"/>
+    <ScalarVariable name="valve_position_quantum" valueReference="37" description="Valve position resolution (1/1024; 0: not quantised)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0009765625" min="0.0"/>
     </ScalarVariable>
     <!-- Index 39 -->
-    <ScalarVariable name="outside_air_temperature_update_period" valueReference="38" description="Outside air temperature probe (Pt100 IEC 60751 class A, shielded) update period" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="1.0" min="0.0001"/>
+    <ScalarVariable name="static_pressure_update_period" valueReference="38" description="Static pressure sensor (air data, 0.1 hPa class) update period" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.1" min="0.0001"/>
     </ScalarVariable>
     <!-- Index 40 -->
-    <ScalarVariable name="outside_air_temperature_lag_time_constant" valueReference="39" description="Outside air temperature probe lag time constant (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="5.0" min="0.0"/>
+    <ScalarVariable name="static_pressure_noise" valueReference="39" description="Static pressure white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="2.0" min="0.0"/>
     </ScalarVariable>
     <!-- Index 41 -->
-    <ScalarVariable name="outside_air_temperature_noise" valueReference="40" description="Outside air temperature white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" start="0.05" min="0.0"/>
+    <ScalarVariable name="static_pressure_bias" valueReference="40" description="Static pressure turn-on bias, standard deviation (0.1 hPa)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="10.0" min="0.0"/>
     </ScalarVariable>
     <!-- Index 42 -->
-    <ScalarVariable name="outside_air_temperature_bias" valueReference="41" description="Outside air temperature turn-on bias, standard deviation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" start="0.3" min="0.0"/>
+    <ScalarVariable name="static_pressure_quantum" valueReference="41" description="Static pressure resolution (0.01 hPa; 0: not quantised)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- Index 43 -->
-    <ScalarVariable name="lifting_gas_temperature_update_period" valueReference="42" description="Lifting-gas temperature (envelope thermistors) update period" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="outside_air_temperature_update_period" valueReference="42" description="Outside air temperature probe (Pt100 IEC 60751 class A, shielded) update period" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="1.0" min="0.0001"/>
     </ScalarVariable>
     <!-- Index 44 -->
-    <ScalarVariable name="lifting_gas_temperature_lag_time_constant" valueReference="43" description="Lifting-gas temperature lag time constant (0: none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="10.0" min="0.0"/>
+    <ScalarVariable name="outside_air_temperature_lag_time_constant" valueReference="43" description="Outside air temperature probe lag time constant (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5.0" min="0.0"/>
     </ScalarVariable>
     <!-- Index 45 -->
-    <ScalarVariable name="lifting_gas_temperature_noise" valueReference="44" description="Lifting-gas temperature white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" start="0.1" min="0.0"/>
+    <ScalarVariable name="outside_air_temperature_noise" valueReference="44" description="Outside air temperature white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="0.05" min="0.0"/>
     </ScalarVariable>
     <!-- Index 46 -->
-    <ScalarVariable name="lifting_gas_temperature_bias" valueReference="45" description="Lifting-gas temperature turn-on bias, standard deviation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="K" start="0.5" min="0.0"/>
+    <ScalarVariable name="outside_air_temperature_bias" valueReference="45" description="Outside air temperature turn-on bias, standard deviation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="0.3" min="0.0"/>
     </ScalarVariable>
     <!-- Index 47 -->
-    <ScalarVariable name="altitude" valueReference="46" description="True altitude of O_b (airship altitude)" causality="input" variability="continuous">
-      <Real unit="m" start="50.0"/>
+    <ScalarVariable name="lifting_gas_temperature_update_period" valueReference="46" description="Lifting-gas temperature (envelope thermistors) update period" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="1.0" min="0.0001"/>
     </ScalarVariable>
     <!-- Index 48 -->
-    <ScalarVariable name="vertical_speed" valueReference="47" description="True climb rate dh/dt, up positive (airship vertical_speed)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="lifting_gas_temperature_lag_time_constant" valueReference="47" description="Lifting-gas temperature lag time constant (0: none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="10.0" min="0.0"/>
     </ScalarVariable>
     <!-- Index 49 -->
-    <ScalarVariable name="roll" valueReference="48" description="True roll angle phi" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="lifting_gas_temperature_noise" valueReference="48" description="Lifting-gas temperature white noise, standard deviation per sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="0.1" min="0.0"/>
     </ScalarVariable>
     <!-- Index 50 -->
-    <ScalarVariable name="pitch" valueReference="49" description="True pitch angle theta" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="lifting_gas_temperature_bias" valueReference="49" description="Lifting-gas temperature turn-on bias, standard deviation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="K" start="0.5" min="0.0"/>
     </ScalarVariable>
     <!-- Index 51 -->
-    <ScalarVariable name="p" valueReference="50" description="True roll rate" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="altitude" valueReference="50" description="True altitude of O_b (airship altitude)" causality="input" variability="continuous">
+      <Real unit="m" start="50.0"/>
     </ScalarVariable>
     <!-- Index 52 -->
-    <ScalarVariable name="q" valueReference="51" description="True pitch rate" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="vertical_speed" valueReference="51" description="True climb rate dh/dt, up positive (airship vertical_speed)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 53 -->
-    <ScalarVariable name="r" valueReference="52" description="True yaw rate" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="roll" valueReference="52" description="True roll angle phi" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 54 -->
-    <ScalarVariable name="u" valueReference="53" description="True body velocity u (forward)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="pitch" valueReference="53" description="True pitch angle theta" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- Index 55 -->
-    <ScalarVariable name="v" valueReference="54" description="True body velocity v (right)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="p" valueReference="54" description="True roll rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 56 -->
-    <ScalarVariable name="w" valueReference="55" description="True body velocity w (down)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="q" valueReference="55" description="True pitch rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 57 -->
-    <ScalarVariable name="u_dot" valueReference="56" description="Body-frame derivative of u" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="r" valueReference="56" description="True yaw rate" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 58 -->
-    <ScalarVariable name="v_dot" valueReference="57" description="Body-frame derivative of v" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="u" valueReference="57" description="True body velocity u (forward)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 59 -->
-    <ScalarVariable name="w_dot" valueReference="58" description="Body-frame derivative of w" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="v" valueReference="58" description="True body velocity v (right)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 60 -->
-    <ScalarVariable name="air_pressure" valueReference="59" description="True ambient static pressure (start: ISA at 50 m)" causality="input" variability="continuous">
-      <Real unit="Pa" start="100725.77656192872"/>
+    <ScalarVariable name="w" valueReference="59" description="True body velocity w (down)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 61 -->
-    <ScalarVariable name="air_temperature" valueReference="60" description="True ambient temperature (start: ISA at 50 m)" causality="input" variability="continuous">
-      <Real unit="K" start="287.825"/>
+    <ScalarVariable name="u_dot" valueReference="60" description="Body-frame derivative of u" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- Index 62 -->
-    <ScalarVariable name="gas_temperature" valueReference="61" description="True lifting-gas temperature (the plant keeps the gas at ambient temperature)" causality="input" variability="continuous">
-      <Real unit="K" start="287.825"/>
+    <ScalarVariable name="v_dot" valueReference="61" description="Body-frame derivative of v" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- Index 63 -->
-    <ScalarVariable name="cargo_connection_force" valueReference="62" description="True load-cell force of the cargo connection, tension positive (start: the 996.581 kg cargo at rest)" causality="input" variability="continuous">
-      <Real unit="N" displayUnit="kN" start="9773.12106365"/>
+    <ScalarVariable name="w_dot" valueReference="62" description="Body-frame derivative of w" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- Index 64 -->
-    <ScalarVariable name="level_front" valueReference="63" description="True front tank water level" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="air_pressure" valueReference="63" description="True ambient static pressure (start: ISA at 50 m)" causality="input" variability="continuous">
+      <Real unit="Pa" start="100725.77656192872"/>
     </ScalarVariable>
     <!-- Index 65 -->
-    <ScalarVariable name="level_middle" valueReference="64" description="True middle tank water level" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="air_temperature" valueReference="64" description="True ambient temperature (start: ISA at 50 m)" causality="input" variability="continuous">
+      <Real unit="K" start="287.825"/>
     </ScalarVariable>
     <!-- Index 66 -->
-    <ScalarVariable name="level_rear" valueReference="65" description="True rear tank water level" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="gas_temperature" valueReference="65" description="True lifting-gas temperature (the plant keeps the gas at ambient temperature)" causality="input" variability="continuous">
+      <Real unit="K" start="287.825"/>
     </ScalarVariable>
     <!-- Index 67 -->
-    <ScalarVariable name="pump_speed" valueReference="66" description="True pump speed" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
+    <ScalarVariable name="cargo_connection_force" valueReference="66" description="True load-cell force of the cargo connection, tension positive (start: the 996.581 kg cargo at rest)" causality="input" variability="continuous">
+      <Real unit="N" displayUnit="kN" start="9773.12106365"/>
     </ScalarVariable>
     <!-- Index 68 -->
-    <ScalarVariable name="valve_front" valueReference="67" description="True front drain valve opening" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="level_front" valueReference="67" description="True front tank water level" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 69 -->
-    <ScalarVariable name="valve_middle" valueReference="68" description="True middle drain valve opening" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="level_middle" valueReference="68" description="True middle tank water level" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 70 -->
-    <ScalarVariable name="valve_rear" valueReference="69" description="True rear drain valve opening" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="level_rear" valueReference="69" description="True rear tank water level" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- Index 71 -->
-    <ScalarVariable name="baro_altitude" valueReference="70" description="Barometric altitude (MEMS barometer: lag, bias random walk, noise)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="pump_speed" valueReference="70" description="True pump speed" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="0.0"/>
     </ScalarVariable>
     <!-- Index 72 -->
-    <ScalarVariable name="gnss_altitude" valueReference="71" description="GNSS altitude (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="pump_flow" valueReference="71" description="True intake flow through the pump line (sbs pump_flow)" causality="input" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/s" start="0.0"/>
     </ScalarVariable>
     <!-- Index 73 -->
-    <ScalarVariable name="gnss_climb_rate" valueReference="72" description="GNSS climb rate, up positive (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="valve_front" valueReference="72" description="True front drain valve opening" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- Index 74 -->
-    <ScalarVariable name="gnss_velocity_forward" valueReference="73" description="GNSS horizontal ground velocity along the heading (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="valve_middle" valueReference="73" description="True middle drain valve opening" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- Index 75 -->
-    <ScalarVariable name="gnss_velocity_right" valueReference="74" description="GNSS horizontal ground velocity to the right of the heading (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="valve_rear" valueReference="74" description="True rear drain valve opening" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- Index 76 -->
-    <ScalarVariable name="ahrs_roll" valueReference="75" description="AHRS roll angle (noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="baro_altitude" valueReference="75" description="Barometric altitude (MEMS barometer: lag, bias random walk, noise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 77 -->
-    <ScalarVariable name="ahrs_pitch" valueReference="76" description="AHRS pitch angle (noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="gnss_altitude" valueReference="76" description="GNSS altitude (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 78 -->
-    <ScalarVariable name="gyro_p" valueReference="77" description="Gyro roll rate (angle random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="gnss_climb_rate" valueReference="77" description="GNSS climb rate, up positive (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- Index 79 -->
-    <ScalarVariable name="gyro_q" valueReference="78" description="Gyro pitch rate (angle random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="gnss_velocity_forward" valueReference="78" description="GNSS horizontal ground velocity along the heading (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- Index 80 -->
-    <ScalarVariable name="gyro_r" valueReference="79" description="Gyro yaw rate (angle random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+    <ScalarVariable name="gnss_velocity_right" valueReference="79" description="GNSS horizontal ground velocity to the right of the heading (5 Hz fixes, latency, noise)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- Index 81 -->
-    <ScalarVariable name="vertical_acceleration" valueReference="80" description="Vertical acceleration of O_b, gravity removed, up positive (velocity random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="ahrs_roll" valueReference="80" description="AHRS roll angle (noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 82 -->
-    <ScalarVariable name="tank_level_front" valueReference="81" description="Front tank level (noise, resolution, 0..full scale)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ahrs_pitch" valueReference="81" description="AHRS pitch angle (noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- Index 83 -->
-    <ScalarVariable name="tank_level_middle" valueReference="82" description="Middle tank level (noise, resolution, 0..full scale)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="gyro_p" valueReference="82" description="Gyro roll rate (angle random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 84 -->
-    <ScalarVariable name="tank_level_rear" valueReference="83" description="Rear tank level (noise, resolution, 0..full scale)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="gyro_q" valueReference="83" description="Gyro pitch rate (angle random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 85 -->
-    <ScalarVariable name="load_cell_force" valueReference="84" description="Cargo load-cell force, tension positive (noise, -full scale..full scale)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="gyro_r" valueReference="84" description="Gyro yaw rate (angle random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- Index 86 -->
-    <ScalarVariable name="pump_speed_measured" valueReference="85" description="Pump speed from the tachometer (noise, resolution, not negative)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="rpm"/>
+    <ScalarVariable name="vertical_acceleration" valueReference="85" description="Vertical acceleration of O_b, gravity removed, up positive (velocity random walk, bias random walk)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- Index 87 -->
-    <ScalarVariable name="valve_front_position" valueReference="86" description="Front drain valve position feedback (noise, resolution, 0..1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tank_level_front" valueReference="86" description="Front tank level (noise, resolution, 0..full scale)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 88 -->
-    <ScalarVariable name="valve_middle_position" valueReference="87" description="Middle drain valve position feedback (noise, resolution, 0..1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tank_level_middle" valueReference="87" description="Middle tank level (noise, resolution, 0..full scale)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 89 -->
-    <ScalarVariable name="valve_rear_position" valueReference="88" description="Rear drain valve position feedback (noise, resolution, 0..1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tank_level_rear" valueReference="88" description="Rear tank level (noise, resolution, 0..full scale)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- Index 90 -->
-    <ScalarVariable name="static_pressure" valueReference="89" description="Ambient static pressure (noise, turn-on bias, resolution)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa"/>
+    <ScalarVariable name="load_cell_force" valueReference="89" description="Cargo load-cell force, tension positive (noise, -full scale..full scale)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- Index 91 -->
-    <ScalarVariable name="outside_air_temperature" valueReference="90" description="Outside air temperature (lag, noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="K"/>
+    <ScalarVariable name="pump_speed_measured" valueReference="90" description="Pump speed from the tachometer (noise, resolution, not negative)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- Index 92 -->
-    <ScalarVariable name="lifting_gas_temperature" valueReference="91" description="Lifting-gas temperature (lag, noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="intake_flow" valueReference="91" description="Intake flow from the flow meter in the pump line (lag, noise, zero offset, not negative)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="L/s"/>
+    </ScalarVariable>
+    <!-- Index 93 -->
+    <ScalarVariable name="valve_front_position" valueReference="92" description="Front drain valve position feedback (noise, resolution, 0..1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 94 -->
+    <ScalarVariable name="valve_middle_position" valueReference="93" description="Middle drain valve position feedback (noise, resolution, 0..1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 95 -->
+    <ScalarVariable name="valve_rear_position" valueReference="94" description="Rear drain valve position feedback (noise, resolution, 0..1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 96 -->
+    <ScalarVariable name="static_pressure" valueReference="95" description="Ambient static pressure (noise, turn-on bias, resolution)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <!-- Index 97 -->
+    <ScalarVariable name="outside_air_temperature" valueReference="96" description="Outside air temperature (lag, noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="K"/>
+    </ScalarVariable>
+    <!-- Index 98 -->
+    <ScalarVariable name="lifting_gas_temperature" valueReference="97" description="Lifting-gas temperature (lag, noise, turn-on bias)" causality="output" variability="continuous" initial="calculated">
       <Real unit="K"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
@@ -437,30 +460,37 @@
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 48"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 50 54 55 56"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 55 56"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 50"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 51"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 52"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 53"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 50 51 52 53 54 55 56 57 58 59"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 65"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 66"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 63"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 67"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 68"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 69"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 70"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 60"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 61"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 62"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 52"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 53 54 58 59 60"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 53 59 60"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 53"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 54"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 55"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 56"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 57"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 68"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 69"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 70"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 67"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 71"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 72"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 73"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 74"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 75"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 64"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 65"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 66"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -34,6 +34,7 @@ REALS = (
     "pump_speed_cmd", "valve_front_cmd", "valve_middle_cmd", "valve_rear_cmd", "fill_split", "phase_time",
     "ballast_flow_request", "pitch_moment_request", "drain_front_request", "drain_rear_request",
     "achieved_drain_flow", "achieved_pitch_moment", "allocation_residual",
+    "altitude_estimate", "climb_rate_estimate", "pitch_rate_estimate",
 )
 COMMANDS = ("pump_speed_cmd", "valve_front_cmd", "valve_middle_cmd", "valve_rear_cmd")
 BOOLEANS = ("cargo_release", "allocation_saturated", "valve_capacity_saturated", "input_fault")
@@ -117,30 +118,55 @@ def test_the_outputs_after_initialization_are_the_at_rest_command(controller):
     assert out["fill_split"] == 0.5 and out["phase_time"] == 0.0
 
 
-def test_descent_ends_only_at_the_hover_altitude_and_nearly_at_rest(controller):
-    outside = [
-        (50.0, -0.7),  # on the way down
-        (3.0, -0.051),  # at the altitude, still sinking
-        (3.0, 0.051),  # ... or rising
-        (3.51, 0.0),  # at rest, 0.51 m high
-        (2.49, 0.0),  # ... or low
-    ]
-    for altitude, climb_rate in outside:
-        out = controller.sample(**at(altitude, climb_rate))
-        assert out["mission_phase"] == DESCENT and not out["cargo_release"], (altitude, climb_rate)
-    assert out["phase_time"] == pytest.approx(len(outside) * SAMPLE_S, abs=1e-12)
-    # Inside both bands: BALANCE on the same sample, the pump running (it took water in on the
-    # way down), the release command latched once it has run for gains::PUMP_RUN_UP_S and
-    # held from then on.
-    out = controller.sample(**at(3.49, -0.049))
-    assert out["mission_phase"] == BALANCE and out["phase_time"] == 0.0
-    assert out["pump_speed_cmd"] > 0.0 and not out["cargo_release"]
-    released = []
-    for _ in range(RUN_UP_SAMPLES):
-        out = controller.sample(**at(3.49, -0.049))
-        assert out["mission_phase"] == BALANCE
-        released.append(out["cargo_release"])
-    assert released[-1] and released == sorted(released), released
+def descent_to_the_hover(t: float) -> dict[str, float]:
+    """Readings of a descent from 50 m: at rest for 10 s, 1 s of acceleration to 0.7 m/s down,
+    the descent, and from 4 m a uniform braking to rest at 3 m (baro and GNSS agreeing, the
+    accelerometer reading the motion)."""
+    v, brake_m = 0.7, 1.0
+    a_brake = v * v / (2 * brake_m)
+    t_cruise = 11.0 + (50.0 - 0.35 - 4.0) / v  # where the braking starts
+    t_rest = t_cruise + v / a_brake
+    if t < 10.0:
+        h, climb, accel = 50.0, 0.0, 0.0
+    elif t < 11.0:
+        h, climb, accel = 50.0 - 0.35 * (t - 10.0) ** 2, -0.7 * (t - 10.0), -0.7
+    elif t < t_cruise:
+        h, climb, accel = 49.65 - v * (t - 11.0), -v, 0.0
+    elif t < t_rest:
+        dt = t - t_cruise
+        h, climb, accel = 4.0 - v * dt + 0.5 * a_brake * dt * dt, -v + a_brake * dt, a_brake
+    else:
+        h, climb, accel = 3.0, 0.0, 0.0
+    return {**at(h, climb), "vertical_acceleration": accel}
+
+
+def test_descent_ends_on_the_first_sample_inside_both_hover_bands(controller):
+    # The condition is on the estimates the sample publishes: |altitude - 3 m| <= 0.5 m and
+    # |climb rate| <= 0.05 m/s.
+    samples = round(120.0 / SAMPLE_S)
+    runs = [(k * SAMPLE_S, controller.sample(**descent_to_the_hover(k * SAMPLE_S))) for k in range(samples)]
+    inside = [abs(out["altitude_estimate"] - 3.0) <= 0.5 and abs(out["climb_rate_estimate"]) <= 0.05
+              for _, out in runs]
+    first = inside.index(True)
+    assert all(out["mission_phase"] == DESCENT and not out["cargo_release"] for _, out in runs[:first])
+    assert all(out["mission_phase"] == BALANCE for _, out in runs[first:])
+    # ... reached once the ship has braked into the band, not on the way down, and the
+    # estimates there are the readings' truth within the filter's lag
+    t, out = runs[first]
+    truth = descent_to_the_hover(t)
+    assert truth["baro_altitude"] < 3.5 and abs(truth["gnss_climb_rate"]) < 0.2, t
+    assert abs(out["altitude_estimate"] - truth["baro_altitude"]) < 0.05
+    assert abs(out["climb_rate_estimate"] - truth["gnss_climb_rate"]) < 0.05
+    assert out["phase_time"] == 0.0
+    # Along the way the altitude estimate followed the readings within 0.1 m.
+    for t, out in runs:
+        assert abs(out["altitude_estimate"] - descent_to_the_hover(t)["baro_altitude"]) < 0.1, t
+    # BALANCE with the pump running, the release command latched within gains::PUMP_RUN_UP_S
+    # (at once here: the pump has been taking water in on the way down) and held from then on.
+    balance = [out for _, out in runs[first:]]
+    assert balance[0]["pump_speed_cmd"] > 0.0
+    released = [out["cargo_release"] for out in balance]
+    assert released[RUN_UP_SAMPLES] and released == sorted(released)
 
 
 def test_balance_ends_only_when_the_load_cell_is_unloaded(controller):
@@ -179,13 +205,14 @@ def test_trim_ends_after_30_s_in_a_settled_hover(controller):
     "unsettled",
     [
         at(3.51, 0.0),
-        {"gnss_climb_rate": -0.051},
         {"ahrs_pitch": math.radians(1.01)},
         {"gyro_q": math.radians(-0.051)},
     ],
-    ids=["altitude", "climb rate", "pitch", "pitch rate"],
+    ids=["altitude", "pitch", "pitch rate"],
 )
 def test_each_unsettled_condition_holds_the_climb_back_until_the_120_s_timeout(controller, unsettled):
+    # (The climb-rate band is on the baro/accelerometer estimate, which cannot stay outside it
+    # for 120 s while the altitude stays inside its band; the descent test checks it.)
     in_trim(controller)
     inputs = {**HOVER, "load_cell_force": 0.0, **unsettled}
     samples = round(120.0 / SAMPLE_S)
@@ -341,12 +368,12 @@ def test_the_variants_differ_only_in_the_climb_by_their_pitch_inertia(vpa, froze
     # with M_ext,y = -dI_yy/dt q (docs/controller-interface.md) differs by exactly the inertia
     # and the inertia-rate term: alpha_d is the same, and w = [0, q, 0] has no gyroscopic
     # moment, so M_vpa = (I_yy / I_frozen) M_frozen + dI_yy/dt q, with the vpa's estimates
-    # (each output at t is the sample at t - 0.02 s, made from the readings of that instant).
+    # of the same sample (q the low-passed gyro's).
     checked = 0
     for k, (a, b, climbing) in enumerate(zip(vpa_run, frozen_run, in_climb)):
         if not climbing:
             continue
-        q = mission_inputs(k * SAMPLE_S)["gyro_q"]
+        q = a["pitch_rate_estimate"]
         expected = (a["inertia_yy_estimate"] / FROZEN_INERTIA) * b["pitch_moment_request"] \
             + a["inertia_yy_rate_estimate"] * q
         assert a["pitch_moment_request"] == pytest.approx(expected, rel=1e-9, abs=1e-6), k

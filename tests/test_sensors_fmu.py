@@ -32,6 +32,7 @@ PASS_THROUGH = {
     "tank_level_rear": "level_rear",
     "load_cell_force": "cargo_connection_force",
     "pump_speed_measured": "pump_speed",
+    "intake_flow": "pump_flow",
     "valve_front_position": "valve_front",
     "valve_middle_position": "valve_middle",
     "valve_rear_position": "valve_rear",

@@ -82,6 +82,9 @@ pub struct $name {
     /// GNSS climb rate dh/dt, positive up (sensors)
     #[var(causality = "input", unit = "m/s", start = 0.0)]
     pub gnss_climb_rate: f64,
+    /// Vertical acceleration, up positive, gravity removed (sensors, accelerometer)
+    #[var(causality = "input", unit = "m/s2", start = 0.0)]
+    pub vertical_acceleration: f64,
     /// GNSS horizontal ground velocity along the heading (sensors)
     #[var(causality = "input", unit = "m/s", start = 0.0)]
     pub gnss_velocity_forward: f64,
@@ -118,6 +121,9 @@ pub struct $name {
     /// Pump speed, tachometer (sensors)
     #[var(causality = "input", unit = "rad/s", display_unit = "rpm", start = 0.0)]
     pub pump_speed_measured: f64,
+    /// Intake flow in the pump line, flow meter (sensors)
+    #[var(causality = "input", unit = "m3/s", display_unit = "L/s", start = 0.0)]
+    pub intake_flow: f64,
     /// Front drain-valve position feedback, 0..1 (sensors)
     #[var(causality = "input", unit = "1", start = 0.0)]
     pub valve_front_position: f64,
@@ -191,9 +197,15 @@ pub struct $name {
     /// The inputs of the last sample were rejected; the safe command (pump stopped, valves shut) is out
     #[var(causality = "output")]
     pub input_fault: bool,
-    /// Estimated altitude: barometric, its bias removed against the GNSS
+    /// Estimated altitude: barometric, its bias removed against the GNSS, filtered with the accelerometer
     #[var(causality = "output", unit = "m")]
     pub altitude_estimate: f64,
+    /// Estimated climb rate dh/dt, positive up: the baro/accelerometer filter's
+    #[var(causality = "output", unit = "m/s")]
+    pub climb_rate_estimate: f64,
+    /// Estimated body pitch rate q: the gyro's, low-passed
+    #[var(causality = "output", unit = "rad/s", display_unit = "deg/s")]
+    pub pitch_rate_estimate: f64,
     /// Estimated static heaviness: air-data buoyancy model corrected by the vertical observer (positive = heavy)
     #[var(causality = "output", unit = "kg")]
     pub heaviness_estimate: f64,
@@ -229,6 +241,7 @@ impl $name {
             baro_altitude_m: self.baro_altitude,
             gnss_altitude_m: self.gnss_altitude,
             gnss_climb_rate_m_s: self.gnss_climb_rate,
+            vertical_acceleration_m_s2: self.vertical_acceleration,
             gnss_horizontal_velocity_m_s: [self.gnss_velocity_forward, self.gnss_velocity_right],
             roll_rad: self.ahrs_roll,
             pitch_rad: self.ahrs_pitch,
@@ -236,6 +249,7 @@ impl $name {
             tank_levels_m: [self.tank_level_front, self.tank_level_middle, self.tank_level_rear],
             load_cell_force_n: self.load_cell_force,
             pump_speed_rad_s: self.pump_speed_measured,
+            intake_flow_m3_s: self.intake_flow,
             valve_positions: [
                 self.valve_front_position,
                 self.valve_middle_position,
@@ -251,6 +265,8 @@ impl $name {
 
     fn publish_estimates(&mut self, e: &Measurements) {
         self.altitude_estimate = e.altitude_m;
+        self.climb_rate_estimate = e.climb_rate_m_s;
+        self.pitch_rate_estimate = e.pitch_rate_rad_s;
         self.heaviness_estimate = e.static_heaviness_kg;
         self.mass_estimate = e.mass_kg;
         [self.cg_x_estimate, self.cg_z_estimate] = [e.cg_x_m, e.cg_z_m];

@@ -18,6 +18,7 @@ pub const CLIMB_PITCH_RAD: f64 = 12.0 * std::f64::consts::PI / 180.0;
 
 // ------------------------------------------------------------ descent and hover (vertical)
 
+
 /// Descent-speed PD (Kp, Ki, Kd) = (0.8, 0, 1.0) of Table 2, unchanged: climb-rate error
 /// (m/s) to vertical acceleration (m/s^2), derivative on the measured climb rate. Local pole
 /// -Kp/(1+Kd) = -0.4 1/s (paper section 3.3). Also holds the hover (phases 2 and 3).
@@ -131,9 +132,55 @@ pub const VERTICAL_ADDED_MASS_KG: f64 = 0.089 * 2383.0 * 0.87;
 /// Ours: low-pass of the pitch-moment observer (s), longer than the 67 s pitch pendulum's
 /// half swing, which it must average out; what persists is the slow glide's moment.
 pub const PITCH_MOMENT_OBSERVER_S: f64 = 30.0;
+/// Ours: the weight of the baro bias's prior, zero (samples): the barometer's 1 m turn-on
+/// bias against the GNSS's 2 m per fix is (2/1)^2 = 4 fixes, 40 controller samples at the 5 Hz
+/// fixes. The first fix alone put the altitude estimate 5.5 m off.
+pub const BARO_BIAS_PRIOR_SAMPLES: f64 = 40.0;
 /// Ours: time constant of the baro-minus-GNSS bias estimate (s): the baro's bias walks over
 /// minutes, the GNSS noise (1-3 m) averages down by sqrt(100 s x 5 Hz) to about 0.1 m.
 pub const BARO_BIAS_FILTER_S: f64 = 100.0;
+/// Ours: bandwidth of the altitude and climb-rate filter (1/s), `estimation::vertical_motion`,
+/// a triple pole at -0.3 1/s: the climb rate then carries the 0.2 m baro noise as about
+/// 5 mm/s (the GNSS fix: 0.08 m/s), the accelerometer's 1 mg bias is learned within about
+/// 20 s.
+pub const VERTICAL_MOTION_FILTER_BANDWIDTH_1_S: f64 = 0.3;
+/// Ours: low-pass of the gyro rates (s). The gyro's angle random walk is 0.05 deg/s
+/// (8.7e-4 rad/s) per sample, 40 % of the climb's whole pitch-rate range (0.002 rad/s) and as
+/// much as the TRIM -> CLIMB band: through the pitch-rate loop that is a moment request of
+/// about 7 N m of noise, above the 3 N m the drains meet exactly, and the allocation threw the
+/// drain from side to side (the pitch ended at 3.2 deg). Averaged over 2 s it is a tenth;
+/// the lag is 11 deg of phase at the 67 s pitch pendulum.
+pub const GYRO_FILTER_S: f64 = 2.0;
+/// Ours: low-pass of the outside-air and lifting-gas temperature readings (s). The envelope
+/// displaces about 3 t of air, so each reading's white noise (0.05 K and 0.1 K per 1 Hz
+/// sample) is about 0.5 and 1 kg of air-data heaviness, which the observer passes on and the
+/// 1.25 s mass horizon turned into intake requests of +-0.8 L/s; averaged over 5 s it is a
+/// third of that. The lag costs about 0.02 K (0.2 kg) at the descent's 0.7 m/s through the
+/// 6.5 K/km lapse rate, and the probes' own lags are 5 and 10 s.
+pub const AIR_TEMPERATURE_FILTER_S: f64 = 5.0;
+/// Ours: an intake-flow reading at or below this is no flow (m^3/s): 3 sigma of the flow
+/// meter's zero offset (fmu-sensors: 0.03 L/s, 1 mm/s in the 0.2 m line), 0.5 % of the
+/// 20 L/s rated flow, as a magnetic flow meter's low-flow cut-off does it.
+pub const INTAKE_FLOW_CUTOFF_M3_S: f64 = 1e-4;
+/// Ours: time constant of the intake-head correction (s), `estimation::intake_head`: longer
+/// than the line's own response to a speed change (the inertance head L/(g A) dQ/dt is about
+/// 0.2 m while the flow changes by 1 L/s per second) and the flow meter's 0.2 s damping, short
+/// against the descent's minutes.
+pub const INTAKE_HEAD_FILTER_S: f64 = 0.5;
+/// Ours: the pump's first start begins this far below the modelled intake head (m), 3 sigma
+/// of the altitude estimate's start (the baro's 1 m turn-on bias): it starts below the
+/// shut-off head, and while nothing flows each sample raises the correction to the shut-off
+/// head of the measured speed (about 1.2 m/s), so the delivery rises from zero instead of
+/// starting with a burst (6 L/s per metre of head near shut-off).
+pub const INTAKE_HEAD_START_MARGIN_M: f64 = 3.0;
+/// Ours: a restart begins this far below the correction learned while the pump last
+/// delivered (m): the altitude estimate moves by about 0.1 m per minute once its bias has
+/// converged; 0.5 m is half a second of the rise above, 3 m of head cost 2.4 s in which the
+/// descent loop's request grew to 3.7 L/s and came in as a 3.5 kg burst.
+pub const INTAKE_HEAD_RESTART_MARGIN_M: f64 = 0.5;
+/// Ours: bound of the intake-head correction (m): several times the altitude estimate's
+/// worst start (one GNSS fix, 2 m sigma, plus the baro's 1 m turn-on bias).
+pub const INTAKE_HEAD_CORRECTION_LIMIT_M: f64 = 20.0;
 /// Ours: time constant with which the flow-propagated tank volumes follow the measured
 /// levels (s): the flow model carries the fast changes, the level sensors (1-3 mm, a few
 /// tenths of a kg per tank, quantised) the long-term truth.

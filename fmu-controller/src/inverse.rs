@@ -80,23 +80,43 @@ impl Hydraulics {
         fraction * self.pump.rated_speed_rad_s * (head_m / self.pump.max_head_m).sqrt()
     }
 
+    /// A pump turning no faster than this has its check valve shut (the sbs's threshold).
+    pub fn pump_stopped(&self, speed_rad_s: f64) -> bool {
+        speed_rad_s <= fmu_sbs::pump::CHECK_VALVE_SPEED_FRACTION * self.pump.rated_speed_rad_s
+    }
+
     /// Forward model, the sbs's own routing and drain laws: the tank volumes after
-    /// `period_s` with the pump at `pump_speed_rad_s` and the drains at `openings`, from
-    /// `route.volumes_m3` (clamped to the tanks), and the net flow into each tank (m^3/s).
+    /// `period_s` with `intake_m3_s` coming in (routed by `split`) and the drains at
+    /// `openings`, from `volumes_m3` (clamped to the tanks), and the net flow into each tank
+    /// (m^3/s).
     pub fn advance_volumes(
         &self,
-        route: &Route,
-        pump_speed_rad_s: f64,
+        volumes_m3: [f64; 3],
+        split: f64,
+        intake_m3_s: f64,
         openings: [f64; 3],
         period_s: f64,
     ) -> ([f64; 3], [f64; 3]) {
         let capacities = self.capacities_m3();
-        let volumes = [0, 1, 2].map(|k| route.volumes_m3[k].clamp(0.0, capacities[k]));
-        let route = Route { volumes_m3: volumes, ..*route };
-        let pump_m3_s = self.pump.flow_m3_s(pump_speed_rad_s, self.receiving_head_m(&route));
+        let volumes = [0, 1, 2].map(|k| volumes_m3[k].clamp(0.0, capacities[k]));
         let mut tanks = Tanks::new(self.tanks, self.floor_area_m2, volumes);
-        let t = tanks.advance(pump_m3_s, route.split, &self.drain, openings.map(|o| o.clamp(0.0, 1.0)), period_s);
+        let t = tanks.advance(intake_m3_s, split, &self.drain, openings.map(|o| o.clamp(0.0, 1.0)), period_s);
         (tanks.volumes_m3(), [0, 1, 2].map(|k| t.fill_m3_s[k] - t.drain_m3_s[k]))
+    }
+
+    /// What a measured operating point of the pump says about the head the model misses
+    /// (m, `route.head_correction_m` left out). With water flowing, the static head is the
+    /// pump curve at the measured speed and flow less the line friction; with nothing
+    /// flowing, it is at least the shut-off head at the measured speed.
+    pub fn intake_head_evidence(&self, route: &Route, pump_speed_rad_s: f64, intake_m3_s: f64) -> HeadEvidence {
+        let modelled_m = self.receiving_head_m(&Route { head_correction_m: 0.0, ..*route });
+        let static_m = self.pump.pump_head_m(pump_speed_rad_s, intake_m3_s)
+            - self.pump.friction_coefficient_s2_m5 * intake_m3_s * intake_m3_s;
+        if intake_m3_s > 0.0 {
+            HeadEvidence::Equals(static_m - modelled_m)
+        } else {
+            HeadEvidence::AtLeast(static_m - modelled_m)
+        }
     }
 
     /// Tank floor area A_w (m^2): level = volume / A_w.
@@ -115,12 +135,13 @@ impl Hydraulics {
             r.altitude_m,
             r.pitch_rad,
             r.roll_rad,
-        )
+        ) + r.head_correction_m
     }
 }
 
 /// Where the intake goes and how high it is lifted: the fill split, the tank volumes
-/// (the sbs fills the middle tank first), altitude and attitude.
+/// (the sbs fills the middle tank first), altitude and attitude, and the head the model
+/// misses (learned from the flow meter, `estimation::intake_head`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Route {
     pub split: f64,
@@ -128,6 +149,16 @@ pub struct Route {
     pub altitude_m: f64,
     pub pitch_rad: f64,
     pub roll_rad: f64,
+    pub head_correction_m: f64,
+}
+
+/// The head correction a measured pump operating point implies (m).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum HeadEvidence {
+    /// Water flows: the correction is this.
+    Equals(f64),
+    /// Nothing flows: the correction is at least this.
+    AtLeast(f64),
 }
 
 #[cfg(test)]
@@ -147,6 +178,7 @@ mod tests {
             altitude_m: 3.0,
             pitch_rad,
             roll_rad: 0.0,
+            head_correction_m: 0.0,
         };
         let volumes = [0.0, 0.3, 0.0];
         let speed = h.pump_speed_rad_s(0.012, &route(0.5, volumes, 0.0));
@@ -168,6 +200,27 @@ mod tests {
         // rated speed, not more
         let high = Route { altitude_m: 200.0, ..route(0.5, volumes, 0.0) };
         assert_eq!(h.pump_speed_rad_s(0.005, &high), SbsParams::default().pump_rated_speed_rad_s);
+
+        // the intake head a measured operating point implies: the plant's pump delivering at
+        // 50 m, the controller believing 48.5 m
+        let truth = Route { altitude_m: 50.0, ..route(0.5, [0.0, 0.3, 0.0], 0.0) };
+        let speed = h.pump_speed_rad_s(0.0025, &truth);
+        let head = static_head_m(50.0, p.tanks[1].position_m, 0.0, 0.0, 0.3 / 0.5);
+        let flow = pump.flow_m3_s(speed, head);
+        let believed = Route { altitude_m: 48.5, ..truth };
+        match h.intake_head_evidence(&believed, speed, flow) {
+            HeadEvidence::Equals(x) => assert!((x - 1.5).abs() < 1e-9, "{x}"),
+            other => panic!("{other:?}"),
+        }
+        // below the shut-off head nothing flows: the correction is at least what the speed
+        // proves, which is less than the 1.5 m
+        let slow = 0.95 * h.idle_pump_speed_rad_s(1.0, &truth);
+        assert_eq!(pump.flow_m3_s(slow, head), 0.0);
+        match h.intake_head_evidence(&believed, slow, 0.0) {
+            HeadEvidence::AtLeast(x) => assert!(x < 1.5 && x > -5.0, "{x}"),
+            other => panic!("{other:?}"),
+        }
+        assert!(h.pump_stopped(0.0) && !h.pump_stopped(slow));
 
         // drains: Q = C_d A_v tau sqrt(2 g h)
         let tau = h.valve_opening(0.01, 0.2);

@@ -86,6 +86,8 @@ pub struct Measurements {
     pub cargo_mass_rate_kg_s: f64,
     /// Tank volumes [front, middle, rear].
     pub tank_volumes_m3: [f64; 3],
+    /// The intake head the pump model misses (m), see `estimation::intake_head`.
+    pub intake_head_correction_m: f64,
 }
 
 /// Volumes may exceed the capacity by this much before an input is rejected (rounding in
@@ -405,6 +407,12 @@ impl Controller {
             accel_up,
             gains::HOVER_MASS_HORIZON_S,
         );
+        if phase == Phase::Descent {
+            // Algorithm 1's descent cannot drain: never heavier than the lift still to gain
+            // on the way down makes neutral at the hover
+            let gain_to_come_kg = gains::LIFT_GRADIENT_KG_M * (m.altitude_m - gains::HOVER_ALTITUDE_M).max(0.0);
+            flow = flow.min((gain_to_come_kg - m.static_heaviness_kg) / (RHO_WATER * gains::HOVER_MASS_HORIZON_S));
+        }
         if phase == Phase::Balance {
             // the seawater intake follows the unloading the load cell sees
             flow -= m.cargo_mass_rate_kg_s / RHO_WATER;
@@ -426,6 +434,7 @@ impl Controller {
             altitude_m: m.altitude_m,
             pitch_rad: m.pitch_rad,
             roll_rad: m.roll_rad,
+            head_correction_m: m.intake_head_correction_m,
         };
         if pump_running {
             c.pump_speed_rad_s = if flow > 0.0 {

@@ -19,6 +19,8 @@ pub struct Truth {
     /// Front, middle, rear.
     pub tank_level_m: [f64; 3],
     pub pump_speed_rad_s: f64,
+    /// Intake flow through the pump line (m^3/s).
+    pub intake_flow_m3_s: f64,
     /// Front, middle, rear drain valve openings.
     pub valve_opening: [f64; 3],
 }
@@ -49,10 +51,11 @@ pub enum ChannelId {
     LiftingGasTemperature = 19,
     GnssVelocityForward = 20,
     GnssVelocityRight = 21,
+    IntakeFlow = 22,
 }
 
 impl ChannelId {
-    pub const ALL: [ChannelId; 22] = [
+    pub const ALL: [ChannelId; 23] = [
         ChannelId::BaroAltitude,
         ChannelId::GnssAltitude,
         ChannelId::GnssClimbRate,
@@ -75,6 +78,7 @@ impl ChannelId {
         ChannelId::LiftingGasTemperature,
         ChannelId::GnssVelocityForward,
         ChannelId::GnssVelocityRight,
+        ChannelId::IntakeFlow,
     ];
 
     /// Position in [`ChannelId::ALL`] and number of the channel's noise stream.
@@ -101,6 +105,7 @@ impl ChannelId {
             TankLevelRear => truth.tank_level_m[2],
             LoadCellForce => truth.cargo_connection_force_n,
             PumpSpeed => truth.pump_speed_rad_s,
+            IntakeFlow => truth.intake_flow_m3_s,
             ValveFrontPosition => truth.valve_opening[0],
             ValveMiddlePosition => truth.valve_opening[1],
             ValveRearPosition => truth.valve_opening[2],

@@ -173,6 +173,18 @@ pub struct SensorsFmu {
     )]
     pub pump_speed_quantum: f64,
 
+    /// Intake flow meter (electromagnetic, in the pump line) update period
+    #[var(causality = "parameter", unit = "s", start = 0.1, min = 1e-4)]
+    pub intake_flow_update_period: f64,
+    /// Intake flow meter damping (first-order lag time constant; 0: none)
+    #[var(causality = "parameter", unit = "s", start = 0.2, min = 0.0)]
+    pub intake_flow_lag_time_constant: f64,
+    /// Intake flow meter white noise, standard deviation per sample
+    #[var(causality = "parameter", unit = "m3/s", display_unit = "L/s", start = 2e-5, min = 0.0)]
+    pub intake_flow_noise: f64,
+    /// Intake flow meter zero offset, standard deviation (turn-on)
+    #[var(causality = "parameter", unit = "m3/s", display_unit = "L/s", start = 3e-5, min = 0.0)]
+    pub intake_flow_bias: f64,
     /// Valve position feedback (potentiometer, 10-bit) update period
     #[var(causality = "parameter", unit = "s", start = 0.01, min = 1e-4)]
     pub valve_position_update_period: f64,
@@ -305,6 +317,9 @@ pub struct SensorsFmu {
     /// True pump speed
     #[var(causality = "input", unit = "rad/s", display_unit = "rpm", start = 0.0)]
     pub pump_speed: f64,
+    /// True intake flow through the pump line (sbs pump_flow)
+    #[var(causality = "input", unit = "m3/s", display_unit = "L/s", start = 0.0)]
+    pub pump_flow: f64,
     /// True front drain valve opening
     #[var(causality = "input", unit = "1", start = 0.0)]
     pub valve_front: f64,
@@ -363,6 +378,9 @@ pub struct SensorsFmu {
     /// Pump speed from the tachometer (noise, resolution, not negative)
     #[var(causality = "output", unit = "rad/s", display_unit = "rpm", initial_depends_on = ["pump_speed"])]
     pub pump_speed_measured: f64,
+    /// Intake flow from the flow meter in the pump line (lag, noise, zero offset, not negative)
+    #[var(causality = "output", unit = "m3/s", display_unit = "L/s", initial_depends_on = ["pump_flow"])]
+    pub intake_flow: f64,
     /// Front drain valve position feedback (noise, resolution, 0..1)
     #[var(causality = "output", unit = "1", initial_depends_on = ["valve_front"])]
     pub valve_front_position: f64,
@@ -389,7 +407,7 @@ pub struct SensorsFmu {
 impl SensorsFmu {
     /// Parameters that must be strictly positive (the declared minimum 0 admits zero; a zero
     /// resolution or time constant means "none", a zero period or range is an error).
-    fn positive_parameters(&self) -> [(&'static str, f64); 12] {
+    fn positive_parameters(&self) -> [(&'static str, f64); 13] {
         [
             ("baro_update_period", self.baro_update_period),
             ("gnss_update_period", self.gnss_update_period),
@@ -399,6 +417,7 @@ impl SensorsFmu {
             ("load_cell_update_period", self.load_cell_update_period),
             ("load_cell_full_scale", self.load_cell_full_scale),
             ("pump_speed_update_period", self.pump_speed_update_period),
+            ("intake_flow_update_period", self.intake_flow_update_period),
             (
                 "valve_position_update_period",
                 self.valve_position_update_period,
@@ -526,6 +545,17 @@ impl SensorsFmu {
                 },
                 ..clean(self.pump_speed_update_period)
             },
+            IntakeFlow => ChannelSpec {
+                lag_time_constant_s: self.intake_flow_lag_time_constant,
+                noise_sigma: self.intake_flow_noise,
+                bias: turn_on(self.intake_flow_bias),
+                readout: Readout {
+                    min: 0.0,
+                    max: f64::INFINITY,
+                    ..Readout::EXACT
+                },
+                ..clean(self.intake_flow_update_period)
+            },
             ValveFrontPosition | ValveMiddlePosition | ValveRearPosition => ChannelSpec {
                 noise_sigma: self.valve_position_noise,
                 readout: Readout {
@@ -576,6 +606,7 @@ impl SensorsFmu {
             cargo_connection_force_n: self.cargo_connection_force,
             tank_level_m: [self.level_front, self.level_middle, self.level_rear],
             pump_speed_rad_s: self.pump_speed,
+            intake_flow_m3_s: self.pump_flow,
             valve_opening: [self.valve_front, self.valve_middle, self.valve_rear],
         }
     }
@@ -597,6 +628,7 @@ impl SensorsFmu {
             TankLevelRear => &mut self.tank_level_rear,
             LoadCellForce => &mut self.load_cell_force,
             PumpSpeed => &mut self.pump_speed_measured,
+            IntakeFlow => &mut self.intake_flow,
             ValveFrontPosition => &mut self.valve_front_position,
             ValveMiddlePosition => &mut self.valve_middle_position,
             ValveRearPosition => &mut self.valve_rear_position,

@@ -27,7 +27,7 @@ fn expected_kinematic_outputs(fmu: &fmu_sensors::SensorsFmu) -> [(&'static str, 
 #[test]
 fn ideal_sensors_output_exactly_their_inputs_for_any_step() {
     let inputs = names(Causality::Input);
-    assert_eq!(inputs.len(), 24);
+    assert_eq!(inputs.len(), 25);
     let mut rng = ChaCha8Rng::seed_from_u64(12);
     for step in [0.01, 0.02, 0.005, 0.1, 0.0137] {
         let mut fmu = initialized(|f| f.ideal = true);

@@ -22,6 +22,7 @@
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="m3"><BaseUnit m="3"/></Unit>
     <Unit name="m3/s"><BaseUnit m="3" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
     <Unit name="rad/s"><BaseUnit rad="1" s="-1"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -48,37 +49,39 @@
     <!-- 19 --><ScalarVariable name="static_pressure" valueReference="18" description="ambient static pressure" causality="input" variability="continuous"><Real unit="Pa" start="100725.77656192872"/></ScalarVariable>
     <!-- 20 --><ScalarVariable name="outside_air_temperature" valueReference="19" description="outside-air temperature" causality="input" variability="continuous"><Real unit="K" start="287.825"/></ScalarVariable>
     <!-- 21 --><ScalarVariable name="lifting_gas_temperature" valueReference="20" description="lifting-gas temperature" causality="input" variability="continuous"><Real unit="K" start="287.825"/></ScalarVariable>
-    <!-- 22 --><ScalarVariable name="pump_speed_cmd" valueReference="21" description="pump speed command" causality="output" variability="discrete" initial="exact"><Real unit="rad/s" start="0.0"/></ScalarVariable>
-    <!-- 23 --><ScalarVariable name="valve_front_cmd" valueReference="22" description="front drain-valve opening command" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
-    <!-- 24 --><ScalarVariable name="valve_middle_cmd" valueReference="23" description="middle drain-valve opening command" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
-    <!-- 25 --><ScalarVariable name="valve_rear_cmd" valueReference="24" description="rear drain-valve opening command" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
-    <!-- 26 --><ScalarVariable name="fill_split" valueReference="25" description="share of the side-tank fill going to the front tank" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.5"/></ScalarVariable>
-    <!-- 27 --><ScalarVariable name="phase_time" valueReference="26" description="time since the current phase began" causality="output" variability="discrete" initial="exact"><Real unit="s" start="0.0"/></ScalarVariable>
-    <!-- 28 --><ScalarVariable name="ballast_flow_request" valueReference="27" description="net ballast flow request (not computed: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
-    <!-- 29 --><ScalarVariable name="pitch_moment_request" valueReference="28" description="pitch moment request (no pitch channel: 0)" causality="output" variability="discrete" initial="exact"><Real unit="N.m" start="0.0"/></ScalarVariable>
-    <!-- 30 --><ScalarVariable name="drain_front_request" valueReference="29" description="allocated front drain flow (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
-    <!-- 31 --><ScalarVariable name="drain_rear_request" valueReference="30" description="allocated rear drain flow (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
-    <!-- 32 --><ScalarVariable name="achieved_drain_flow" valueReference="31" description="allocated total drain flow (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
-    <!-- 33 --><ScalarVariable name="achieved_pitch_moment" valueReference="32" description="allocated drain-jet moment (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="N.m" start="0.0"/></ScalarVariable>
-    <!-- 34 --><ScalarVariable name="allocation_residual" valueReference="33" description="allocation residual (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
-    <!-- 35 --><ScalarVariable name="altitude_estimate" valueReference="34" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m" start="0.0"/></ScalarVariable>
-    <!-- 36 --><ScalarVariable name="heaviness_estimate" valueReference="35" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg" start="0.0"/></ScalarVariable>
-    <!-- 37 --><ScalarVariable name="mass_estimate" valueReference="36" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg" start="0.0"/></ScalarVariable>
-    <!-- 38 --><ScalarVariable name="cg_x_estimate" valueReference="37" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m" start="0.0"/></ScalarVariable>
-    <!-- 39 --><ScalarVariable name="cg_z_estimate" valueReference="38" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m" start="0.0"/></ScalarVariable>
-    <!-- 40 --><ScalarVariable name="inertia_yy_estimate" valueReference="39" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg.m2" start="0.0"/></ScalarVariable>
-    <!-- 41 --><ScalarVariable name="inertia_yy_rate_estimate" valueReference="40" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg.m2/s" start="0.0"/></ScalarVariable>
-    <!-- 42 --><ScalarVariable name="pitch_moment_estimate" valueReference="41" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="N.m" start="0.0"/></ScalarVariable>
-    <!-- 43 --><ScalarVariable name="mission_phase" valueReference="42" description="1 DESCENT, 2 BALANCE (after the release)" causality="output" variability="discrete" initial="exact"><Integer start="1"/></ScalarVariable>
-    <!-- 44 --><ScalarVariable name="cargo_release" valueReference="43" description="cargo release command, latched once hovering" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
-    <!-- 45 --><ScalarVariable name="allocation_saturated" valueReference="44" description="no allocation: false" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
-    <!-- 46 --><ScalarVariable name="valve_capacity_saturated" valueReference="45" description="no allocation: false" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
-    <!-- 47 --><ScalarVariable name="input_fault" valueReference="46" description="the last step's inputs were not all finite; the safe command is out" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- 22 --><ScalarVariable name="intake_flow" valueReference="21" description="intake flow (flow meter)" causality="input" variability="continuous"><Real unit="m3/s" start="0.0"/></ScalarVariable>
+    <!-- 23 --><ScalarVariable name="vertical_acceleration" valueReference="22" description="vertical acceleration, up positive, gravity removed" causality="input" variability="continuous"><Real unit="m/s2" start="0.0"/></ScalarVariable>
+    <!-- 24 --><ScalarVariable name="pump_speed_cmd" valueReference="23" description="pump speed command" causality="output" variability="discrete" initial="exact"><Real unit="rad/s" start="0.0"/></ScalarVariable>
+    <!-- 25 --><ScalarVariable name="valve_front_cmd" valueReference="24" description="front drain-valve opening command" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="valve_middle_cmd" valueReference="25" description="middle drain-valve opening command" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
+    <!-- 27 --><ScalarVariable name="valve_rear_cmd" valueReference="26" description="rear drain-valve opening command" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
+    <!-- 28 --><ScalarVariable name="fill_split" valueReference="27" description="share of the side-tank fill going to the front tank" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.5"/></ScalarVariable>
+    <!-- 29 --><ScalarVariable name="phase_time" valueReference="28" description="time since the current phase began" causality="output" variability="discrete" initial="exact"><Real unit="s" start="0.0"/></ScalarVariable>
+    <!-- 30 --><ScalarVariable name="ballast_flow_request" valueReference="29" description="net ballast flow request (not computed: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
+    <!-- 31 --><ScalarVariable name="pitch_moment_request" valueReference="30" description="pitch moment request (no pitch channel: 0)" causality="output" variability="discrete" initial="exact"><Real unit="N.m" start="0.0"/></ScalarVariable>
+    <!-- 32 --><ScalarVariable name="drain_front_request" valueReference="31" description="allocated front drain flow (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="drain_rear_request" valueReference="32" description="allocated rear drain flow (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="achieved_drain_flow" valueReference="33" description="allocated total drain flow (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="m3/s" start="0.0"/></ScalarVariable>
+    <!-- 35 --><ScalarVariable name="achieved_pitch_moment" valueReference="34" description="allocated drain-jet moment (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="N.m" start="0.0"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="allocation_residual" valueReference="35" description="allocation residual (no allocation: 0)" causality="output" variability="discrete" initial="exact"><Real unit="1" start="0.0"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="altitude_estimate" valueReference="36" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m" start="0.0"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="climb_rate_estimate" valueReference="37" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m/s" start="0.0"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="pitch_rate_estimate" valueReference="38" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="rad/s" start="0.0"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="heaviness_estimate" valueReference="39" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg" start="0.0"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="mass_estimate" valueReference="40" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg" start="0.0"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="cg_x_estimate" valueReference="41" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m" start="0.0"/></ScalarVariable>
+    <!-- 43 --><ScalarVariable name="cg_z_estimate" valueReference="42" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="m" start="0.0"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="inertia_yy_estimate" valueReference="43" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg.m2" start="0.0"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="inertia_yy_rate_estimate" valueReference="44" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg.m2/s" start="0.0"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="pitch_moment_estimate" valueReference="45" description="no estimation: 0" causality="output" variability="discrete" initial="exact"><Real unit="N.m" start="0.0"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="mission_phase" valueReference="46" description="1 DESCENT, 2 BALANCE (after the release)" causality="output" variability="discrete" initial="exact"><Integer start="1"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="cargo_release" valueReference="47" description="cargo release command, latched once hovering" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- 49 --><ScalarVariable name="allocation_saturated" valueReference="48" description="no allocation: false" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- 50 --><ScalarVariable name="valve_capacity_saturated" valueReference="49" description="no allocation: false" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- 51 --><ScalarVariable name="input_fault" valueReference="50" description="the last step's inputs were not all finite; the safe command is out" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
@@ -103,6 +106,10 @@
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

@@ -6,7 +6,7 @@ use fmi2_export::{Causality, Context, Model, Variables};
 use fmu_sensors::SensorsFmu;
 
 /// (output, the input it reads), every channel but the vertical accelerometer.
-pub const PASS_THROUGH: [(&str, &str); 19] = [
+pub const PASS_THROUGH: [(&str, &str); 20] = [
     ("baro_altitude", "altitude"),
     ("gnss_altitude", "altitude"),
     ("gnss_climb_rate", "vertical_speed"),
@@ -20,6 +20,7 @@ pub const PASS_THROUGH: [(&str, &str); 19] = [
     ("tank_level_rear", "level_rear"),
     ("load_cell_force", "cargo_connection_force"),
     ("pump_speed_measured", "pump_speed"),
+    ("intake_flow", "pump_flow"),
     ("valve_front_position", "valve_front"),
     ("valve_middle_position", "valve_middle"),
     ("valve_rear_position", "valve_rear"),
