@@ -41,6 +41,15 @@ pub const DESCENT_ACCEL_LIMIT_M_S2: f64 = 0.02;
 /// the rest. A target that brakes harder than the lift can (the linear 0.1 1/s approach of
 /// the old descent, 7 m before the hover) can only be met by draining.
 pub const DESCENT_BRAKING_FREQUENCY_1_S: f64 = 0.25 * 0.0288;
+/// Ours: the descent's intake at most (m^3/s). The intake overshoots the request by what
+/// comes in before the estimator sees it (the flow meter's 0.25 s, the head observer's first
+/// samples); at 2-2.5 L/s that was 1-1.5 kg beyond the heaviness cap, which the drain-less
+/// descent cannot undo. The whole descent takes in about 12 kg.
+pub const DESCENT_INTAKE_MAX_M3_S: f64 = 1e-3;
+/// Ours: the speed at which the drain-less descent may enter the hover (m/s), see
+/// `law::descent_heaviness_cap_kg`: below the hover's 0.05 m/s speed band, so that BALANCE
+/// fires as it arrives and its middle drain takes out what the ship has too much.
+pub const DESCENT_HOVER_ENTRY_SPEED_M_S: f64 = 0.03;
 /// Ours: derivative low-pass of the descent PD (s). The derivative of the measured climb rate
 /// is an acceleration, and every drain-valve move puts a line-inertance force of up to 9 kN
 /// on the hull (3 m/s^2 on the ship): unfiltered, Kd = 1 closes a fast loop through the
@@ -75,19 +84,24 @@ pub const FILL_SPLIT_CG_GAIN_1_M: f64 = 20.0;
 pub const FILL_PITCH_DAMPING_M_S_RAD: f64 = 3.5;
 
 /// Ours: deadband of the vertical channel's net flow request in phases 1-3 (m^3/s): a
-/// request within +-0.2 L/s (0.26 kg of mass error at the 1.25 s mass horizon, 0.1 m/s^2
-/// would need 30 kg) moves no water. Without it the request crossed zero several times a
-/// second in the steady descent, and every crossing switched between pump and drain.
-pub const VERTICAL_FLOW_DEADBAND_M3_S: f64 = 2e-4;
+/// request within +-0.05 L/s (0.06 kg of mass error at the 1.25 s mass horizon) moves no
+/// water. The first value, 0.2 L/s, stopped the request crossing zero several times a second
+/// in the steady descent, when the climb rate was the GNSS fix's; on the filtered estimates
+/// (`estimation::vertical_motion`) the crossings are gone, and 0.2 L/s (0.26 kg) was as much
+/// as the last metres' heaviness budget (`law::descent_heaviness_cap_kg`, 0.3 kg two metres
+/// above the hover): ships stalled there, neutral, for the rest of the mission.
+pub const VERTICAL_FLOW_DEADBAND_M3_S: f64 = 5e-5;
 /// Ours: start/stop of the pump in phases 1-3 (see `pump_switch`). A pump start costs wear
 /// and kicks the hull through the suction line's inertance (up to 1.1 kN measured in the
 /// old descent, which started the pump 44 times a minute). The pump starts at a request of
-/// 1 L/s (1.3 kg of mass deficit), stops when the request has fallen to zero (a heavy ship
+/// 0.1 L/s (0.13 kg of mass deficit), stops when the request has fallen to zero (a heavy ship
 /// idles it; the drains, not the pump, take water out), and once switched stays so for
 /// 10 s: at most 3 starts a minute (`pump_switch::max_starts_per_minute`), the bound the
-/// actuator-activity test holds every phase to.
+/// actuator-activity test holds every phase to. (A start at 1 L/s, 1.3 kg, could not
+/// deliver the few tenths of a kilogram the drain-less descent may still take in near the
+/// hover.)
 pub const PUMP_SWITCH: crate::pump_switch::PumpSwitchSettings = crate::pump_switch::PumpSwitchSettings {
-    start_flow_m3_s: 1e-3,
+    start_flow_m3_s: 1e-4,
     stop_flow_m3_s: 0.0,
     min_on_s: 10.0,
     min_off_s: 10.0,
@@ -144,6 +158,14 @@ pub const BARO_BIAS_FILTER_S: f64 = 100.0;
 /// 5 mm/s (the GNSS fix: 0.08 m/s), the accelerometer's 1 mg bias is learned within about
 /// 20 s.
 pub const VERTICAL_MOTION_FILTER_BANDWIDTH_1_S: f64 = 0.3;
+/// Ours: bandwidth of the load-cell tracker (1/s): force and force rate, a critically
+/// damped alpha-beta filter (gains 2 w T and w^2 T), which follows the 15 kg/s release
+/// (147 N/s) without lag. The C3-class cell's noise is 6 N per sample (0.6 kg of cargo) and
+/// went straight into the mass and heaviness: the largest sample-to-sample noise of the
+/// heaviness estimate in the descent (0.5 kg; 0.14 kg without it); tracked at 3 1/s it is
+/// about 1.6 N. The release's start and end cost a transient of about rate / w e^-1 = 18 N.
+/// (A low-pass with a 5-sigma gate lagged the release in a 3 kg sawtooth.)
+pub const LOAD_CELL_TRACKER_BANDWIDTH_1_S: f64 = 3.0;
 /// Ours: low-pass of the gyro rates (s). The gyro's angle random walk is 0.05 deg/s
 /// (8.7e-4 rad/s) per sample, 40 % of the climb's whole pitch-rate range (0.002 rad/s) and as
 /// much as the TRIM -> CLIMB band: through the pitch-rate loop that is a moment request of
@@ -153,11 +175,14 @@ pub const VERTICAL_MOTION_FILTER_BANDWIDTH_1_S: f64 = 0.3;
 pub const GYRO_FILTER_S: f64 = 2.0;
 /// Ours: low-pass of the outside-air and lifting-gas temperature readings (s). The envelope
 /// displaces about 3 t of air, so each reading's white noise (0.05 K and 0.1 K per 1 Hz
-/// sample) is about 0.5 and 1 kg of air-data heaviness, which the observer passes on and the
-/// 1.25 s mass horizon turned into intake requests of +-0.8 L/s; averaged over 5 s it is a
-/// third of that. The lag costs about 0.02 K (0.2 kg) at the descent's 0.7 m/s through the
-/// 6.5 K/km lapse rate, and the probes' own lags are 5 and 10 s.
-pub const AIR_TEMPERATURE_FILTER_S: f64 = 5.0;
+/// sample) is about 0.5 and 0.9 kg of air-data heaviness (10 kg/K of buoyancy; 9.2 kg/K of
+/// ballonet air, which the helium's expansion pushes out), which the observer passes on and
+/// the 1.25 s mass horizon turned into intake requests of +-0.8 L/s. Both temperatures move
+/// together (the gas follows the ambient), and their effects nearly cancel (0.8 kg/K), so
+/// the filter's lag costs little: at the descent's 0.7 m/s through the 6.5 K/km lapse rate
+/// 0.14 K of both, 0.1 kg. Averaged over 30 s the noise is about 0.15 kg, the size of the
+/// last metres' heaviness budget (`law::descent_heaviness_cap_kg`).
+pub const AIR_TEMPERATURE_FILTER_S: f64 = 30.0;
 /// Ours: an intake-flow reading at or below this is no flow (m^3/s): 3 sigma of the flow
 /// meter's zero offset (fmu-sensors: 0.03 L/s, 1 mm/s in the 0.2 m line), 0.5 % of the
 /// 20 L/s rated flow, as a magnetic flow meter's low-flow cut-off does it.

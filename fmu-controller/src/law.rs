@@ -232,6 +232,30 @@ pub fn hover_climb_rate_target_m_s(altitude_m: f64) -> f64 {
     if altitude_m > gains::HOVER_ALTITUDE_M { -speed } else { speed }
 }
 
+/// The most heaviness (kg) with which a drain-less descent still enters the hover slowly
+/// enough for BALANCE (whose middle drain can then lighten it). Sinking, the ship gains lift
+/// G_lift per metre, so about the height where it is neutral it swings as a pendulum of
+/// w^2 = g G_lift / M_eff (M_eff with the vertical added mass). From x above the hover,
+/// sinking at v with heaviness H, it passes the hover at v_h with
+/// (v_h / w)^2 = (v / w)^2 - x^2 + 2 x H / G_lift; v_h <= v_b for
+/// H <= G_lift (x^2 - (v / w)^2 + (v_b / w)^2) / (2 x). The drag, neglected, only helps.
+/// (A cap at G_lift x, the energy at rest, let ships sinking at 0.35 m/s through 15 m take
+/// in 5 kg and pass the hover by 7 m.) Below the hover the cap is neutral; within the hover
+/// band x counts as the band's half width.
+pub fn descent_heaviness_cap_kg(m: &Measurements) -> f64 {
+    let above_m = m.altitude_m - gains::HOVER_ALTITUDE_M;
+    if above_m <= 0.0 {
+        // below the hover: the ship must rise, never heavier than neutral
+        return 0.0;
+    }
+    // within the hover band the entry allowance would grow without bound
+    let above_m = above_m.max(gains::HOVER_ALTITUDE_BAND_M);
+    let w = (G * gains::LIFT_GRADIENT_KG_M / (m.mass_kg + gains::VERTICAL_ADDED_MASS_KG)).sqrt();
+    let coast_m = (-m.climb_rate_m_s).max(0.0) / w;
+    let entry_m = gains::DESCENT_HOVER_ENTRY_SPEED_M_S / w;
+    gains::LIFT_GRADIENT_KG_M * (above_m * above_m - coast_m * coast_m + entry_m * entry_m) / (2.0 * above_m)
+}
+
 /// `x` with the band +-`band` around zero removed (0 inside it, continuous outside).
 pub fn deadband(x: f64, band: f64) -> f64 {
     x.signum() * (x.abs() - band).max(0.0)
@@ -408,10 +432,11 @@ impl Controller {
             gains::HOVER_MASS_HORIZON_S,
         );
         if phase == Phase::Descent {
-            // Algorithm 1's descent cannot drain: never heavier than the lift still to gain
-            // on the way down makes neutral at the hover
-            let gain_to_come_kg = gains::LIFT_GRADIENT_KG_M * (m.altitude_m - gains::HOVER_ALTITUDE_M).max(0.0);
-            flow = flow.min((gain_to_come_kg - m.static_heaviness_kg) / (RHO_WATER * gains::HOVER_MASS_HORIZON_S));
+            // Algorithm 1's descent cannot drain: never heavier than lets it stop at the hover
+            let cap_kg = descent_heaviness_cap_kg(m);
+            flow = flow
+                .min((cap_kg - m.static_heaviness_kg) / (RHO_WATER * gains::HOVER_MASS_HORIZON_S))
+                .min(gains::DESCENT_INTAKE_MAX_M3_S);
         }
         if phase == Phase::Balance {
             // the seawater intake follows the unloading the load cell sees
@@ -657,6 +682,25 @@ mod tests {
     }
 
     #[test]
+    fn descent_heaviness_cap_lets_the_ship_enter_the_hover_slowly() {
+        // the pendulum of the lift gradient against the ship's mass and added mass
+        let m = Measurements { climb_rate_m_s: -0.3, ..at_rest(13.0) };
+        let w = (G * gains::LIFT_GRADIENT_KG_M / (m.mass_kg + gains::VERTICAL_ADDED_MASS_KG)).sqrt();
+        let cap = descent_heaviness_cap_kg(&m);
+        // from 10 m above, sinking at 0.3 m/s, with the cap's heaviness: the energy
+        // (v/w)^2 + x^2 - 2 x H/G about the hover leaves exactly the entry speed
+        let x = 10.0;
+        let entry = w * ((0.3 / w).powi(2) - x * x + 2.0 * x * cap / gains::LIFT_GRADIENT_KG_M).sqrt();
+        assert!((entry - gains::DESCENT_HOVER_ENTRY_SPEED_M_S).abs() < 1e-12, "{entry}");
+        // at rest 47 m up: half the lift still to gain, and a little for the entry speed
+        let high = descent_heaviness_cap_kg(&at_rest(50.0));
+        assert!(high > 0.5 * 47.0 * gains::LIFT_GRADIENT_KG_M && high < 0.51 * 47.0 * gains::LIFT_GRADIENT_KG_M);
+        // sinking fast near the hover: it must already be light; below the hover: neutral
+        assert!(descent_heaviness_cap_kg(&Measurements { climb_rate_m_s: -0.5, ..m }) < 0.0);
+        assert_eq!(descent_heaviness_cap_kg(&at_rest(2.0)), 0.0);
+    }
+
+    #[test]
     fn descent_takes_water_in_with_the_valves_shut() {
         let mut c = controller(PitchInertia::Current);
         let m = at_rest(50.0);
@@ -664,11 +708,11 @@ mod tests {
         assert_eq!(out.phase, Phase::Descent);
         assert!(!out.cargo_release);
         // v_d = -0.7 m/s from rest: Kp e = -0.56 m/s^2 clipped to the limit, i.e. m a / g
-        // heavier, less the deadband
-        let expected = m.mass_kg * gains::DESCENT_ACCEL_LIMIT_M_S2
-            / G
-            / (RHO_WATER * gains::HOVER_MASS_HORIZON_S)
-            - gains::VERTICAL_FLOW_DEADBAND_M3_S;
+        // heavier (4.7 L/s at the mass horizon), within the heaviness cap (6.2 kg at 47 m
+        // above the hover), at most the descent's intake limit, less the deadband
+        let scheduled = m.mass_kg * gains::DESCENT_ACCEL_LIMIT_M_S2 / G / (RHO_WATER * gains::HOVER_MASS_HORIZON_S);
+        assert!(scheduled > gains::DESCENT_INTAKE_MAX_M3_S);
+        let expected = gains::DESCENT_INTAKE_MAX_M3_S - gains::VERTICAL_FLOW_DEADBAND_M3_S;
         assert!((out.ballast_flow_request_m3_s - expected).abs() < 1e-15);
         assert!(out.pump_speed_rad_s > 0.0);
         assert_eq!(out.valve_openings, [0.0; 3]);
@@ -699,11 +743,11 @@ mod tests {
         assert_eq!(deadband(-2e-4, 2e-4), 0.0);
         assert!((deadband(5e-4, 2e-4) - 3e-4).abs() < 1e-18);
         assert!((deadband(-5e-4, 2e-4) + 3e-4).abs() < 1e-18);
-        // a hovering ship 0.1 kg off neutral moves no water; the pump, started in BALANCE,
-        // idles out its minimum on-time and stops
+        // a hovering ship 0.03 kg off neutral (the deadband is 0.06 kg at the mass horizon)
+        // moves no water; the pump, started in BALANCE, idles out its minimum on-time and stops
         let mut c = released(controller(PitchInertia::Current));
         let hover = Measurements {
-            static_heaviness_kg: -0.1,
+            static_heaviness_kg: -0.03,
             connection_force_n: 0.0,
             ..at_rest(gains::HOVER_ALTITUDE_M)
         };

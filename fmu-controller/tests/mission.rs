@@ -527,11 +527,11 @@ fn duty_window_counts_the_busiest_minute_across_any_boundary() {
 /// With every input the plant's truth (the .ssv sets the sensors ideal: ideal information) and
 /// design data that match the plant, the estimates equal the truth within (max, RMS), in the
 /// order of [`ESTIMATES`]:
-/// - heaviness and mass: the load cell carries the cargo's share of every vertical
-///   acceleration, m_c a_z / g, about 1 kg per 0.01 m/s^2 while the cargo hangs, and the
-///   flow model steps the tanks with the pump speed at the sample's end (a kilogram in the
-///   first samples of a 20 kg/s intake); the levels pull it back within 10 s. The heaviness
-///   observer adds its own transient (the drag model and the glide's lift);
+/// - heaviness and mass: the load-cell tracker's transient where the 15 kg/s release starts
+///   and ends (about rate / w e^-1 = 18 N, 1.8 kg), and the intake the flow meter reports
+///   0.25 s late (its damping and 10 Hz updates: 5 kg/s at the 20 kg/s intake); the levels
+///   pull the tanks back within 10 s. The heaviness observer adds its own transient (the
+///   drag model and the glide's lift);
 /// - CG: 1 mm (a 1 mm error in x_G moves the rest attitude by 0.27 deg);
 /// - I_yy: 1e-4 of it; dI_yy/dt: its RMS within 10 kg m^2/s (the rate steps with every pump
 ///   start and valve move, so the sample-end flows differ from the plant's step means there).

@@ -129,6 +129,8 @@ pub struct Estimator {
     /// Started at the first sample.
     vertical_motion: Option<VerticalMotionFilter>,
     previous_cargo_kg: Option<f64>,
+    /// The load-cell force and its rate, tracked (N, N/s).
+    load_cell_n: Option<[f64; 2]>,
     cargo_rate_kg_s: f64,
     /// Started at the first sample from the weigh-off.
     heaviness: Option<HeavinessObserver>,
@@ -152,6 +154,7 @@ impl Estimator {
             rates_rad_s: None,
             vertical_motion: None,
             previous_cargo_kg: None,
+            load_cell_n: None,
             cargo_rate_kg_s: 0.0,
             heaviness: None,
             pitch_moment: PitchMomentObserver::new(gains::PITCH_MOMENT_OBSERVER_S),
@@ -171,16 +174,18 @@ impl Estimator {
         let memory_s = ((gains::BARO_BIAS_PRIOR_SAMPLES + (self.baro_bias_samples - 1) as f64) * t)
             .min(gains::BARO_BIAS_FILTER_S);
         self.baro_bias_m = low_pass(self.baro_bias_m, r.baro_altitude_m - r.gnss_altitude_m, memory_s, t);
-        let baro_altitude_m = r.baro_altitude_m - self.baro_bias_m;
+        // the filter runs on the raw baro altitude: its climb rate does not see the bias
+        // estimate converge (a start 1 m off read as 0.25 m/s of climb)
         let vertical_motion = self.vertical_motion.get_or_insert_with(|| {
             VerticalMotionFilter::new(
                 gains::VERTICAL_MOTION_FILTER_BANDWIDTH_1_S,
-                baro_altitude_m,
+                r.baro_altitude_m,
                 r.gnss_climb_rate_m_s,
             )
         });
-        let (altitude_m, climb_rate_m_s) =
-            vertical_motion.update(r.vertical_acceleration_m_s2, baro_altitude_m, t);
+        let (baro_altitude_m, climb_rate_m_s) =
+            vertical_motion.update(r.vertical_acceleration_m_s2, r.baro_altitude_m, t);
+        let altitude_m = baro_altitude_m - self.baro_bias_m;
         let acceleration_up_m_s2 = vertical_motion.corrected_acceleration_m_s2(r.vertical_acceleration_m_s2);
 
         // the intake: the flow meter (a reading within its zero offset is no flow), and what
@@ -221,8 +226,15 @@ impl Estimator {
         // cargo from the load cell: it carries m_c (g cos(theta) cos(phi) + a_up), the
         // cargo's weight and its share of the ship's vertical acceleration (1 kg per
         // 0.01 m/s^2, the whole descent's start)
+        // the force tracked with its rate (see gains::LOAD_CELL_TRACKER_BANDWIDTH_1_S)
+        let w = gains::LOAD_CELL_TRACKER_BANDWIDTH_1_S;
+        let [force_n, force_rate_n_s] = self.load_cell_n.get_or_insert([r.load_cell_force_n, 0.0]);
+        *force_n += *force_rate_n_s * t;
+        let innovation_n = r.load_cell_force_n - *force_n;
+        *force_n += 2.0 * w * t * innovation_n;
+        *force_rate_n_s += w * w * t * innovation_n;
         let gravity_z = G * r.pitch_rad.cos() * r.roll_rad.cos() + acceleration_up_m_s2;
-        let cargo_kg = (r.load_cell_force_n / gravity_z).clamp(0.0, self.design.cargo_design_mass_kg);
+        let cargo_kg = (*force_n / gravity_z).clamp(0.0, self.design.cargo_design_mass_kg);
         if let Some(previous) = self.previous_cargo_kg {
             let rate_kg_s = (cargo_kg - previous) / t;
             self.cargo_rate_kg_s = low_pass(self.cargo_rate_kg_s, rate_kg_s, gains::CARGO_RATE_FILTER_S, t);

@@ -4,8 +4,9 @@
 //! the hover is declared and a third of the descent's speed near the hover: fed to the
 //! descent PD (Kp 0.8) it is 0.06 m/s^2 of noise against the loop's 0.02 m/s^2 bound, and the
 //! pump started on noise. A complementary filter of the three states [h, v, b_a] runs on the
-//! accelerometer, h' = v, v' = a_meas - b_a, and is pulled towards the bias-corrected
-//! barometric altitude y: h' += k1 e, v' += k2 e, b_a' = -k3 e with e = y - h. Its error
+//! accelerometer, h' = v, v' = a_meas - b_a, and is pulled towards the barometric altitude y
+//! (as read: the estimator removes the baro's bias afterwards, so that its convergence is no
+//! climb rate): h' += k1 e, v' += k2 e, b_a' = -k3 e with e = y - h. Its error
 //! dynamics s^3 + k1 s^2 + k2 s + k3 = 0 are placed at a triple pole -w:
 //! k1 = 3 w, k2 = 3 w^2, k3 = w^3. Below w the climb rate is the baro's derivative, above it
 //! the integrated accelerometer; the accelerometer's bias (1 mg turn-on) is the third state.
@@ -27,7 +28,7 @@ impl VerticalMotionFilter {
     }
 
     /// One sample of `period_s` with the measured vertical acceleration (up positive,
-    /// gravity removed) and the bias-corrected barometric altitude. Returns (h, dh/dt).
+    /// gravity removed) and the barometric altitude. Returns (h, dh/dt).
     pub fn update(&mut self, acceleration_m_s2: f64, altitude_m: f64, period_s: f64) -> (f64, f64) {
         let w = self.bandwidth_1_s;
         let (k1, k2, k3) = (3.0 * w, 3.0 * w * w, w * w * w);
