@@ -124,9 +124,9 @@ def test_libcosimpy_reads_the_same_noise_as_fmpy(sensors):
     checkpoints_s = [0.5, 3.0, 10.0]
     start = {"baro_noise": 0.5}
     rows = libcosimpy_run_like_fmpy(sensors, STEP_S, checkpoints_s, list(OUTPUTS), start)
-    # Channels neither quantised nor at a range limit (tanks, pump and valves start at 0)
-    # read new noise between the checkpoints.
-    continuous = [OUTPUTS.index(n) for n in OUTPUTS if not n.startswith(("tank", "pump", "valve", "static"))]
+    # Channels neither quantised nor at a range limit (tanks, pump, intake flow and valves
+    # start at 0) read new noise between the checkpoints.
+    continuous = [OUTPUTS.index(n) for n in OUTPUTS if not n.startswith(("tank", "pump", "intake", "valve", "static"))]
     assert len(continuous) == 14 and np.all(rows[0, continuous] != rows[1, continuous])
     # fmpy on the decimal grid t = k * 0.01 s takes the same samples too.
     instance = initialized(sensors, "decimal grid", start)
