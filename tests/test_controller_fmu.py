@@ -39,8 +39,8 @@ REALS = (
 COMMANDS = ("pump_speed_cmd", "valve_front_cmd", "valve_middle_cmd", "valve_rear_cmd")
 BOOLEANS = ("cargo_release", "allocation_saturated", "valve_capacity_saturated", "input_fault")
 DESCENT, BALANCE, TRIM, CLIMB = 1, 2, 3, 4
-# Settled hover with the cargo still on (the documented band edges are 0.5 m, 0.05 m/s,
-# 1 deg, 0.05 deg/s).
+# Settled hover with the cargo still on (the documented band edges: 1.0 m, 0.1 m/s to end
+# the descent; 0.5 m, 0.05 m/s, 1 deg, 0.05 deg/s for the settled hover before the climb).
 HOVER = {"baro_altitude": 3.0, "gnss_altitude": 3.0, "gnss_climb_rate": 0.0, "ahrs_pitch": 0.0,
          "gyro_q": 0.0, "load_cell_force": CARGO_FORCE_N}
 
@@ -141,11 +141,11 @@ def descent_to_the_hover(t: float) -> dict[str, float]:
 
 
 def test_descent_ends_on_the_first_sample_inside_both_hover_bands(controller):
-    # The condition is on the estimates the sample publishes: |altitude - 3 m| <= 0.5 m and
-    # |climb rate| <= 0.05 m/s.
+    # The condition is on the estimates the sample publishes: |altitude - 3 m| <= 1.0 m and
+    # |climb rate| <= 0.1 m/s.
     samples = round(120.0 / SAMPLE_S)
     runs = [(k * SAMPLE_S, controller.sample(**descent_to_the_hover(k * SAMPLE_S))) for k in range(samples)]
-    inside = [abs(out["altitude_estimate"] - 3.0) <= 0.5 and abs(out["climb_rate_estimate"]) <= 0.05
+    inside = [abs(out["altitude_estimate"] - 3.0) <= 1.0 and abs(out["climb_rate_estimate"]) <= 0.1
               for _, out in runs]
     first = inside.index(True)
     assert all(out["mission_phase"] == DESCENT and not out["cargo_release"] for _, out in runs[:first])
@@ -154,7 +154,7 @@ def test_descent_ends_on_the_first_sample_inside_both_hover_bands(controller):
     # estimates there are the readings' truth within the filter's lag
     t, out = runs[first]
     truth = descent_to_the_hover(t)
-    assert truth["baro_altitude"] < 3.5 and abs(truth["gnss_climb_rate"]) < 0.2, t
+    assert truth["baro_altitude"] < 4.0 and abs(truth["gnss_climb_rate"]) < 0.2, t
     assert abs(out["altitude_estimate"] - truth["baro_altitude"]) < 0.05
     assert abs(out["climb_rate_estimate"] - truth["gnss_climb_rate"]) < 0.05
     assert out["phase_time"] == 0.0

@@ -47,9 +47,9 @@ pub const DESCENT_BRAKING_FREQUENCY_1_S: f64 = 0.25 * 0.0288;
 /// descent cannot undo. The whole descent takes in about 12 kg.
 pub const DESCENT_INTAKE_MAX_M3_S: f64 = 1e-3;
 /// Ours: the speed at which the drain-less descent may enter the hover (m/s), see
-/// `law::descent_heaviness_cap_kg`: below the hover's 0.05 m/s speed band, so that BALANCE
+/// `law::descent_heaviness_bounds_kg`: below the descent-end speed band (0.1 m/s), so that BALANCE
 /// fires as it arrives and its middle drain takes out what the ship has too much.
-pub const DESCENT_HOVER_ENTRY_SPEED_M_S: f64 = 0.03;
+pub const DESCENT_HOVER_ENTRY_SPEED_M_S: f64 = 0.07;
 /// Ours: derivative low-pass of the descent PD (s). The derivative of the measured climb rate
 /// is an acceleration, and every drain-valve move puts a line-inertance force of up to 9 kN
 /// on the hull (3 m/s^2 on the ship): unfiltered, Kd = 1 closes a fast loop through the
@@ -88,7 +88,7 @@ pub const FILL_PITCH_DAMPING_M_S_RAD: f64 = 3.5;
 /// water. The first value, 0.2 L/s, stopped the request crossing zero several times a second
 /// in the steady descent, when the climb rate was the GNSS fix's; on the filtered estimates
 /// (`estimation::vertical_motion`) the crossings are gone, and 0.2 L/s (0.26 kg) was as much
-/// as the last metres' heaviness budget (`law::descent_heaviness_cap_kg`, 0.3 kg two metres
+/// as the last metres' heaviness budget (`law::descent_heaviness_bounds_kg`, 0.3 kg two metres
 /// above the hover): ships stalled there, neutral, for the rest of the mission.
 pub const VERTICAL_FLOW_DEADBAND_M3_S: f64 = 5e-5;
 /// Ours: start/stop of the pump in phases 1-3 (see `pump_switch`). A pump start costs wear
@@ -181,7 +181,7 @@ pub const GYRO_FILTER_S: f64 = 2.0;
 /// together (the gas follows the ambient), and their effects nearly cancel (0.8 kg/K), so
 /// the filter's lag costs little: at the descent's 0.7 m/s through the 6.5 K/km lapse rate
 /// 0.14 K of both, 0.1 kg. Averaged over 30 s the noise is about 0.15 kg, the size of the
-/// last metres' heaviness budget (`law::descent_heaviness_cap_kg`).
+/// last metres' heaviness budget (`law::descent_heaviness_bounds_kg`).
 pub const AIR_TEMPERATURE_FILTER_S: f64 = 30.0;
 /// Ours: an intake-flow reading at or below this is no flow (m^3/s): 3 sigma of the flow
 /// meter's zero offset (fmu-sensors: 0.03 L/s, 1 mm/s in the 0.2 m line), 0.5 % of the
@@ -198,6 +198,12 @@ pub const INTAKE_HEAD_FILTER_S: f64 = 0.5;
 /// head of the measured speed (about 1.2 m/s), so the delivery rises from zero instead of
 /// starting with a burst (6 L/s per metre of head near shut-off).
 pub const INTAKE_HEAD_START_MARGIN_M: f64 = 3.0;
+/// Ours: until the requested intake flows, the pump is commanded for at least this (m^3/s).
+/// Each sample the head observer raises its correction to the shut-off head of the measured
+/// speed, and the command sits the request's surplus head above that: for the descent's
+/// 0.3 L/s, 2 mm, and the correction crept up 0.5 m in 40 s while the request waited, then
+/// came in as a burst. 2 L/s is 0.1 m of surplus: the 0.5 m of a restart in about a second.
+pub const INTAKE_PROBE_FLOW_M3_S: f64 = 2e-3;
 /// Ours: a restart begins this far below the correction learned while the pump last
 /// delivered (m): the altitude estimate moves by about 0.1 m per minute once its bias has
 /// converged; 0.5 m is half a second of the rise above, 3 m of head cost 2.4 s in which the
@@ -316,7 +322,16 @@ pub const DRAIN_RATE_LIMIT_M3_S2: f64 = 0.01;
 // ------------------------------------------------------------- phase machine (documented
 // in docs/controller-interface.md; all ours, the paper gives no thresholds)
 
-/// DESCENT -> BALANCE and the hover conditions of TRIM -> CLIMB: |h - h_hover| within (m).
+/// DESCENT -> BALANCE: |h - h_hover| within (m) ...
+pub const DESCENT_END_ALTITUDE_BAND_M: f64 = 1.0;
+/// ... and |climb rate| within (m/s). Wider than the settled hover's bands below: the
+/// drain-less descent can only gain lift on the way down, so it swings about its neutral
+/// height on the 220 s lift pendulum, and on measurements a few tenths of a kilogram of
+/// heaviness error left ships crossing the 0.5 m, 0.05 m/s band at 0.06-0.14 m/s for minutes
+/// (the climb then started late and missed the pitch RMS). BALANCE's middle drain can stop a
+/// ship arriving at 0.1 m/s: 0.1 m/s of 3.1 t is 32 kg m/s, a few kilograms over seconds.
+pub const DESCENT_END_SPEED_BAND_M_S: f64 = 0.1;
+/// The hover conditions of TRIM -> CLIMB: |h - h_hover| within (m).
 pub const HOVER_ALTITUDE_BAND_M: f64 = 0.5;
 /// ... and |climb rate| within (m/s).
 pub const HOVER_SPEED_BAND_M_S: f64 = 0.05;

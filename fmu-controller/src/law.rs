@@ -88,6 +88,8 @@ pub struct Measurements {
     pub tank_volumes_m3: [f64; 3],
     /// The intake head the pump model misses (m), see `estimation::intake_head`.
     pub intake_head_correction_m: f64,
+    /// Measured intake flow, 0 within the flow meter's zero offset (m^3/s).
+    pub intake_flow_m3_s: f64,
 }
 
 /// Volumes may exceed the capacity by this much before an input is rejected (rounding in
@@ -232,28 +234,38 @@ pub fn hover_climb_rate_target_m_s(altitude_m: f64) -> f64 {
     if altitude_m > gains::HOVER_ALTITUDE_M { -speed } else { speed }
 }
 
-/// The most heaviness (kg) with which a drain-less descent still enters the hover slowly
-/// enough for BALANCE (whose middle drain can then lighten it). Sinking, the ship gains lift
+/// The heaviness range (kg) in which a drain-less descent enters the hover slowly enough for
+/// BALANCE (whose middle drain can then lighten it). Moving, the ship gains or loses lift
 /// G_lift per metre, so about the height where it is neutral it swings as a pendulum of
-/// w^2 = g G_lift / M_eff (M_eff with the vertical added mass). From x above the hover,
-/// sinking at v with heaviness H, it passes the hover at v_h with
-/// (v_h / w)^2 = (v / w)^2 - x^2 + 2 x H / G_lift; v_h <= v_b for
-/// H <= G_lift (x^2 - (v / w)^2 + (v_b / w)^2) / (2 x). The drag, neglected, only helps.
+/// w^2 = g G_lift / M_eff (M_eff with the vertical added mass), and its energy about the
+/// hover is conserved (the drag, neglected, only helps): from x above the hover (< 0 below)
+/// at climb rate v with heaviness H it passes the hover at v_h with
+/// (v_h / w)^2 = (v / w)^2 - x^2 + 2 x H / G_lift, so v_h <= v_b for
+/// 2 x H / G_lift <= x^2 - (v / w)^2 + (v_b / w)^2: an upper bound on H above the hover, a
+/// lower one below it while it rises (a ship rising towards the hover too fast must be heavy
+/// enough to brake), where it is also never heavier than neutral unless braking needs it;
+/// sinking below the hover it is never heavier than neutral (the energy would ask for water
+/// that takes it further towards the sea before it returns). |x| counts
+/// at least the hover band's half width, within which the phase ends anyway.
 /// (A cap at G_lift x, the energy at rest, let ships sinking at 0.35 m/s through 15 m take
-/// in 5 kg and pass the hover by 7 m.) Below the hover the cap is neutral; within the hover
-/// band x counts as the band's half width.
-pub fn descent_heaviness_cap_kg(m: &Measurements) -> f64 {
+/// in 5 kg and pass the hover by 7 m; without the lower bound, a ship that had passed the
+/// hover swung through the band on the 220 s pendulum for minutes.)
+pub fn descent_heaviness_bounds_kg(m: &Measurements) -> (f64, f64) {
     let above_m = m.altitude_m - gains::HOVER_ALTITUDE_M;
-    if above_m <= 0.0 {
-        // below the hover: the ship must rise, never heavier than neutral
-        return 0.0;
-    }
-    // within the hover band the entry allowance would grow without bound
-    let above_m = above_m.max(gains::HOVER_ALTITUDE_BAND_M);
+    let band_m = gains::DESCENT_END_ALTITUDE_BAND_M;
+    let x = if above_m >= 0.0 { above_m.max(band_m) } else { above_m.min(-band_m) };
     let w = (G * gains::LIFT_GRADIENT_KG_M / (m.mass_kg + gains::VERTICAL_ADDED_MASS_KG)).sqrt();
-    let coast_m = (-m.climb_rate_m_s).max(0.0) / w;
+    let coast_m = m.climb_rate_m_s / w;
     let entry_m = gains::DESCENT_HOVER_ENTRY_SPEED_M_S / w;
-    gains::LIFT_GRADIENT_KG_M * (above_m * above_m - coast_m * coast_m + entry_m * entry_m) / (2.0 * above_m)
+    let bound_kg = gains::LIFT_GRADIENT_KG_M * (x * x - coast_m * coast_m + entry_m * entry_m) / (2.0 * x);
+    if x > 0.0 {
+        (f64::NEG_INFINITY, bound_kg)
+    } else if m.climb_rate_m_s > 0.0 {
+        (bound_kg, bound_kg.max(0.0))
+    } else {
+        // sinking below the hover, towards the sea: never heavier than neutral
+        (f64::NEG_INFINITY, 0.0)
+    }
 }
 
 /// `x` with the band +-`band` around zero removed (0 inside it, continuous outside).
@@ -432,11 +444,11 @@ impl Controller {
             gains::HOVER_MASS_HORIZON_S,
         );
         if phase == Phase::Descent {
-            // Algorithm 1's descent cannot drain: never heavier than lets it stop at the hover
-            let cap_kg = descent_heaviness_cap_kg(m);
-            flow = flow
-                .min((cap_kg - m.static_heaviness_kg) / (RHO_WATER * gains::HOVER_MASS_HORIZON_S))
-                .min(gains::DESCENT_INTAKE_MAX_M3_S);
+            // Algorithm 1's descent cannot drain: within the heaviness that lets it enter the
+            // hover slowly
+            let (least_kg, most_kg) = descent_heaviness_bounds_kg(m);
+            let to = |kg: f64| (kg - m.static_heaviness_kg) / (RHO_WATER * gains::HOVER_MASS_HORIZON_S);
+            flow = flow.min(to(most_kg)).max(to(least_kg)).min(gains::DESCENT_INTAKE_MAX_M3_S);
         }
         if phase == Phase::Balance {
             // the seawater intake follows the unloading the load cell sees
@@ -463,7 +475,11 @@ impl Controller {
         };
         if pump_running {
             c.pump_speed_rad_s = if flow > 0.0 {
-                self.hydraulics.pump_speed_rad_s(flow, &route)
+                // until water flows, the pump is asked for at least the probe flow, so that
+                // its speed, and the head observer's shut-off bound with it, rises quickly
+                let probing = m.intake_flow_m3_s <= 0.0;
+                let commanded_m3_s = if probing { flow.max(gains::INTAKE_PROBE_FLOW_M3_S) } else { flow };
+                self.hydraulics.pump_speed_rad_s(commanded_m3_s, &route)
             } else {
                 self.hydraulics.idle_pump_speed_rad_s(gains::PUMP_IDLE_SPEED_FRACTION, &route)
             };
@@ -682,22 +698,33 @@ mod tests {
     }
 
     #[test]
-    fn descent_heaviness_cap_lets_the_ship_enter_the_hover_slowly() {
+    fn descent_heaviness_bounds_let_the_ship_enter_the_hover_slowly() {
         // the pendulum of the lift gradient against the ship's mass and added mass
-        let m = Measurements { climb_rate_m_s: -0.3, ..at_rest(13.0) };
-        let w = (G * gains::LIFT_GRADIENT_KG_M / (m.mass_kg + gains::VERTICAL_ADDED_MASS_KG)).sqrt();
-        let cap = descent_heaviness_cap_kg(&m);
-        // from 10 m above, sinking at 0.3 m/s, with the cap's heaviness: the energy
-        // (v/w)^2 + x^2 - 2 x H/G about the hover leaves exactly the entry speed
-        let x = 10.0;
-        let entry = w * ((0.3 / w).powi(2) - x * x + 2.0 * x * cap / gains::LIFT_GRADIENT_KG_M).sqrt();
-        assert!((entry - gains::DESCENT_HOVER_ENTRY_SPEED_M_S).abs() < 1e-12, "{entry}");
+        let entry_speed = |m: &Measurements, x: f64, heaviness_kg: f64| {
+            let w = (G * gains::LIFT_GRADIENT_KG_M / (m.mass_kg + gains::VERTICAL_ADDED_MASS_KG)).sqrt();
+            w * ((m.climb_rate_m_s / w).powi(2) - x * x + 2.0 * x * heaviness_kg / gains::LIFT_GRADIENT_KG_M).sqrt()
+        };
+        // from 10 m above, sinking at 0.3 m/s, with the bound's heaviness: the energy about
+        // the hover leaves exactly the entry speed
+        let sinking = Measurements { climb_rate_m_s: -0.3, ..at_rest(13.0) };
+        let (least, most) = descent_heaviness_bounds_kg(&sinking);
+        assert_eq!(least, f64::NEG_INFINITY);
+        assert!((entry_speed(&sinking, 10.0, most) - gains::DESCENT_HOVER_ENTRY_SPEED_M_S).abs() < 1e-12);
+        // rising away from the hover counts the same: it comes back at that speed
+        let rising = Measurements { climb_rate_m_s: 0.3, ..sinking };
+        assert_eq!(descent_heaviness_bounds_kg(&rising).1, most);
         // at rest 47 m up: half the lift still to gain, and a little for the entry speed
-        let high = descent_heaviness_cap_kg(&at_rest(50.0));
+        let high = descent_heaviness_bounds_kg(&at_rest(50.0)).1;
         assert!(high > 0.5 * 47.0 * gains::LIFT_GRADIENT_KG_M && high < 0.51 * 47.0 * gains::LIFT_GRADIENT_KG_M);
-        // sinking fast near the hover: it must already be light; below the hover: neutral
-        assert!(descent_heaviness_cap_kg(&Measurements { climb_rate_m_s: -0.5, ..m }) < 0.0);
-        assert_eq!(descent_heaviness_cap_kg(&at_rest(2.0)), 0.0);
+        // 2 m below the hover rising at 0.14 m/s: heavy enough to brake into it
+        let below = Measurements { climb_rate_m_s: 0.14, ..at_rest(1.0) };
+        let (least, most) = descent_heaviness_bounds_kg(&below);
+        assert!(least > 0.0 && most == least);
+        assert!((entry_speed(&below, -2.0, least) - gains::DESCENT_HOVER_ENTRY_SPEED_M_S).abs() < 1e-12);
+        // ... at rest or sinking below it: never heavier than neutral, nothing forced in
+        assert_eq!(descent_heaviness_bounds_kg(&at_rest(1.0)), (f64::NEG_INFINITY, 0.0));
+        let sinking_below = Measurements { climb_rate_m_s: -0.1, ..at_rest(1.0) };
+        assert_eq!(descent_heaviness_bounds_kg(&sinking_below), (f64::NEG_INFINITY, 0.0));
     }
 
     #[test]
@@ -708,7 +735,7 @@ mod tests {
         assert_eq!(out.phase, Phase::Descent);
         assert!(!out.cargo_release);
         // v_d = -0.7 m/s from rest: Kp e = -0.56 m/s^2 clipped to the limit, i.e. m a / g
-        // heavier (4.7 L/s at the mass horizon), within the heaviness cap (6.2 kg at 47 m
+        // heavier (4.7 L/s at the mass horizon), within the heaviness bound (6.2 kg at 47 m
         // above the hover), at most the descent's intake limit, less the deadband
         let scheduled = m.mass_kg * gains::DESCENT_ACCEL_LIMIT_M_S2 / G / (RHO_WATER * gains::HOVER_MASS_HORIZON_S);
         assert!(scheduled > gains::DESCENT_INTAKE_MAX_M3_S);

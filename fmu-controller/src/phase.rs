@@ -69,7 +69,7 @@ impl PhaseMachine {
         // half a sample of slack, so that a sum of periods does not miss a threshold by rounding
         let elapsed = |threshold_s: f64| self.time_in_phase_s + 0.5 * period_s >= threshold_s;
         let next = match self.phase {
-            Phase::Descent => hovering(s).then_some(Phase::Balance),
+            Phase::Descent => arriving(s).then_some(Phase::Balance),
             Phase::Balance => {
                 (s.connection_force_n <= gains::CARGO_RELEASED_FORCE_N).then_some(Phase::Trim)
             }
@@ -88,6 +88,12 @@ impl PhaseMachine {
         }
         self.phase
     }
+}
+
+/// Near the hover altitude and slow enough for BALANCE's middle drain to catch the ship.
+fn arriving(s: &PhaseSignals) -> bool {
+    (s.altitude_m - gains::HOVER_ALTITUDE_M).abs() <= gains::DESCENT_END_ALTITUDE_BAND_M
+        && s.climb_rate_m_s.abs() <= gains::DESCENT_END_SPEED_BAND_M_S
 }
 
 /// At the hover altitude and nearly at rest vertically.
@@ -127,17 +133,17 @@ mod tests {
         assert_eq!(m.update(&s, T), Phase::Descent);
         // at the altitude but still moving down faster than the band
         s.altitude_m = 3.2;
-        s.climb_rate_m_s = -0.06;
+        s.climb_rate_m_s = -0.11;
         assert_eq!(m.update(&s, T), Phase::Descent);
-        // slow enough but 0.6 m too high
-        s.altitude_m = 3.6;
-        s.climb_rate_m_s = -0.04;
+        // slow enough but 1.1 m too high
+        s.altitude_m = 4.1;
+        s.climb_rate_m_s = -0.09;
         assert_eq!(m.update(&s, T), Phase::Descent);
         // below the band too
-        s.altitude_m = 2.4;
+        s.altitude_m = 1.9;
         assert_eq!(m.update(&s, T), Phase::Descent);
         // inside both bands: fires, and the time in phase restarts
-        s.altitude_m = 3.45;
+        s.altitude_m = 3.95;
         assert_eq!(m.update(&s, T), Phase::Balance);
         assert_eq!(m.time_in_phase_s(), 0.0);
     }

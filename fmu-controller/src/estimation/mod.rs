@@ -321,6 +321,7 @@ impl Estimator {
             cargo_mass_rate_kg_s: self.cargo_rate_kg_s,
             tank_volumes_m3: volumes,
             intake_head_correction_m: head_correction_m,
+            intake_flow_m3_s: intake_m3_s,
         }
     }
 }
