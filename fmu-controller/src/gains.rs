@@ -183,10 +183,13 @@ pub const GYRO_FILTER_S: f64 = 2.0;
 /// 0.14 K of both, 0.1 kg. Averaged over 30 s the noise is about 0.15 kg, the size of the
 /// last metres' heaviness budget (`law::descent_heaviness_bounds_kg`).
 pub const AIR_TEMPERATURE_FILTER_S: f64 = 30.0;
-/// Ours: an intake-flow reading at or below this is no flow (m^3/s): 3 sigma of the flow
-/// meter's zero offset (fmu-sensors: 0.03 L/s, 1 mm/s in the 0.2 m line), 0.5 % of the
-/// 20 L/s rated flow, as a magnetic flow meter's low-flow cut-off does it.
-pub const INTAKE_FLOW_CUTOFF_M3_S: f64 = 1e-4;
+/// Ours: an intake-flow reading at or below this is no flow (m^3/s): 1.5 % of the 20 L/s
+/// rated flow, as a magnetic flow meter's low-flow cut-off does it, about 8 sigma of the
+/// meter's zero offset and noise (fmu-sensors: 0.03 and 0.02 L/s). At 0.1 L/s (3 sigma) the
+/// idling pump's zero reading crossed it now and then, the head observer read the idle as a
+/// delivering pump 19 % below its shut-off head, lowered the idle speed with its correction
+/// and ran away to its bound (the idle command went to zero: pump starts 40 ms apart).
+pub const INTAKE_FLOW_CUTOFF_M3_S: f64 = 3e-4;
 /// Ours: time constant of the intake-head correction (s), `estimation::intake_head`: longer
 /// than the line's own response to a speed change (the inertance head L/(g A) dQ/dt is about
 /// 0.2 m while the flow changes by 1 L/s per second) and the flow meter's 0.2 s damping, short
@@ -204,6 +207,21 @@ pub const INTAKE_HEAD_START_MARGIN_M: f64 = 3.0;
 /// 0.3 L/s, 2 mm, and the correction crept up 0.5 m in 40 s while the request waited, then
 /// came in as a burst. 2 L/s is 0.1 m of surplus: the 0.5 m of a restart in about a second.
 pub const INTAKE_PROBE_FLOW_M3_S: f64 = 2e-3;
+/// Ours: a tachometer reading at or below this is a stopped pump (rad/s): 10 sigma of its
+/// 0.1 rad/s noise, far below any delivering speed (about 30 rad/s lifts the water at the
+/// 3 m hover). At the check valve's 0.15 rad/s the stopped pump's noisy zero flickered
+/// across it, and each flicker took the head correction another restart margin down.
+pub const PUMP_STOPPED_SPEED_RAD_S: f64 = 1.0;
+/// Ours: the flow meter's lag behind the pump (s): its 0.2 s damping and half its 0.1 s
+/// update (fmu-sensors).
+pub const INTAKE_FLOW_METER_LAG_S: f64 = 0.25;
+/// Ours: the head observer learns from a flowing pump only while its measured speed is within
+/// this of the speed through the meter's lag (rad/s, about 1 m of shut-off head): a flow read
+/// while the speed changes belongs to an earlier speed. Against a stopping pump whose last
+/// litres the meter still showed (0.36 L/s at a third of the speed), the evidence put the
+/// head 15 m below the model; the correction ran to its bound, the idle command went to
+/// zero, and the pump started in pairs 40 ms apart.
+pub const STEADY_PUMP_SPEED_BAND_RAD_S: f64 = 1.0;
 /// Ours: a restart begins this far below the correction learned while the pump last
 /// delivered (m): the altitude estimate moves by about 0.1 m per minute once its bias has
 /// converged; 0.5 m is half a second of the rise above, 3 m of head cost 2.4 s in which the
@@ -315,6 +333,14 @@ pub const ALLOCATION_MOMENT_WEIGHT: f64 = 1e-3;
 /// is 0.063 deg instead of 0.045 and the settling 134 s later. 300 smooths the split over
 /// about two samples.
 pub const ALLOCATION_SMOOTHING: f64 = 300.0;
+/// Ours: low-pass of the side drains' allocated flows in the climb (s). On measurements the
+/// allocation's inputs carry the estimates' noise (the rest attitude from the CG of noisy
+/// levels, the pitch rate's derivative), and the front and rear valves, modulating at
+/// openings of about 0.01, reversed 270-280 times a minute; filtered at 6 s, at most 4 in
+/// any minute (bound 6), against the 67 s pitch pendulum a lag of 30 deg at its frequency,
+/// which the pitch-rate loop's derivative covers (ideal information: climb+300 RMS 0.86 deg
+/// before, see the README for this build's).
+pub const CLIMB_DRAIN_FILTER_S: f64 = 6.0;
 /// Ours: drain command rate limit (m^3/s per s): a full side tank's 0.0255 m^3/s valve
 /// capacity in 2.5 s.
 pub const DRAIN_RATE_LIMIT_M3_S2: f64 = 0.01;

@@ -80,11 +80,6 @@ impl Hydraulics {
         fraction * self.pump.rated_speed_rad_s * (head_m / self.pump.max_head_m).sqrt()
     }
 
-    /// A pump turning no faster than this has its check valve shut (the sbs's threshold).
-    pub fn pump_stopped(&self, speed_rad_s: f64) -> bool {
-        speed_rad_s <= fmu_sbs::pump::CHECK_VALVE_SPEED_FRACTION * self.pump.rated_speed_rad_s
-    }
-
     /// Forward model, the sbs's own routing and drain laws: the tank volumes after
     /// `period_s` with `intake_m3_s` coming in (routed by `split`) and the drains at
     /// `openings`, from `volumes_m3` (clamped to the tanks), and the net flow into each tank
@@ -107,16 +102,20 @@ impl Hydraulics {
     /// What a measured operating point of the pump says about the head the model misses
     /// (m, `route.head_correction_m` left out). With water flowing, the static head is the
     /// pump curve at the measured speed and flow less the line friction; with nothing
-    /// flowing, it is at least the shut-off head at the measured speed.
-    pub fn intake_head_evidence(&self, route: &Route, pump_speed_rad_s: f64, intake_m3_s: f64) -> HeadEvidence {
+    /// flowing, it is at least the shut-off head at the measured speed. `steady` says whether
+    /// the speed has held still for as long as the flow meter lags: a flow read while the
+    /// speed changes belongs to an earlier speed, and is no evidence.
+    pub fn intake_head_evidence(&self, route: &Route, pump_speed_rad_s: f64, intake_m3_s: f64, steady: bool) -> HeadEvidence {
         let modelled_m = self.receiving_head_m(&Route { head_correction_m: 0.0, ..*route });
+        if intake_m3_s <= 0.0 {
+            return HeadEvidence::AtLeast(self.pump.pump_head_m(pump_speed_rad_s, 0.0) - modelled_m);
+        }
+        if !steady {
+            return HeadEvidence::Unusable;
+        }
         let static_m = self.pump.pump_head_m(pump_speed_rad_s, intake_m3_s)
             - self.pump.friction_coefficient_s2_m5 * intake_m3_s * intake_m3_s;
-        if intake_m3_s > 0.0 {
-            HeadEvidence::Equals(static_m - modelled_m)
-        } else {
-            HeadEvidence::AtLeast(static_m - modelled_m)
-        }
+        HeadEvidence::Equals(static_m - modelled_m)
     }
 
     /// Tank floor area A_w (m^2): level = volume / A_w.
@@ -159,6 +158,8 @@ pub enum HeadEvidence {
     Equals(f64),
     /// Nothing flows: the correction is at least this.
     AtLeast(f64),
+    /// A flow read while the pump speed changes (the meter lags): nothing learned.
+    Unusable,
 }
 
 #[cfg(test)]
@@ -208,7 +209,7 @@ mod tests {
         let head = static_head_m(50.0, p.tanks[1].position_m, 0.0, 0.0, 0.3 / 0.5);
         let flow = pump.flow_m3_s(speed, head);
         let believed = Route { altitude_m: 48.5, ..truth };
-        match h.intake_head_evidence(&believed, speed, flow) {
+        match h.intake_head_evidence(&believed, speed, flow, true) {
             HeadEvidence::Equals(x) => assert!((x - 1.5).abs() < 1e-9, "{x}"),
             other => panic!("{other:?}"),
         }
@@ -216,11 +217,12 @@ mod tests {
         // proves, which is less than the 1.5 m
         let slow = 0.95 * h.idle_pump_speed_rad_s(1.0, &truth);
         assert_eq!(pump.flow_m3_s(slow, head), 0.0);
-        match h.intake_head_evidence(&believed, slow, 0.0) {
+        match h.intake_head_evidence(&believed, slow, 0.0, true) {
             HeadEvidence::AtLeast(x) => assert!(x < 1.5 && x > -5.0, "{x}"),
             other => panic!("{other:?}"),
         }
-        assert!(h.pump_stopped(0.0) && !h.pump_stopped(slow));
+        // a flow read while the speed changes is the meter's lag
+        assert_eq!(h.intake_head_evidence(&believed, speed, flow, false), HeadEvidence::Unusable);
 
         // drains: Q = C_d A_v tau sqrt(2 g h)
         let tau = h.valve_opening(0.01, 0.2);

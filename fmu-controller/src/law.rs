@@ -27,6 +27,7 @@ use crate::inverse::{Hydraulics, Route};
 use crate::phase::{Phase, PhaseMachine, PhaseSignals};
 use crate::physics::{G, RHO_WATER};
 use crate::pid::Pid;
+use crate::low_pass::low_pass;
 use crate::pump_switch::PumpSwitch;
 use serde::{Deserialize, Serialize};
 
@@ -544,11 +545,15 @@ impl Controller {
             bounds,
         };
         let a = problem.solve();
-        self.previous_drain_m3_s = a.flows_m3_s;
+        // the side drains get the allocation low-passed (see gains::CLIMB_DRAIN_FILTER_S)
+        let drains_m3_s = [0, 1].map(|i| {
+            low_pass(self.previous_drain_m3_s[i], a.flows_m3_s[i], gains::CLIMB_DRAIN_FILTER_S, self.period_s)
+        });
+        self.previous_drain_m3_s = drains_m3_s;
 
         let mut c = Commands::safe(Phase::Climb, self.cargo_release);
-        c.valve_openings[0] = self.hydraulics.valve_opening(a.flows_m3_s[0], volumes[0]);
-        c.valve_openings[2] = self.hydraulics.valve_opening(a.flows_m3_s[1], volumes[1]);
+        c.valve_openings[0] = self.hydraulics.valve_opening(drains_m3_s[0], volumes[0]);
+        c.valve_openings[2] = self.hydraulics.valve_opening(drains_m3_s[1], volumes[1]);
         c.ballast_flow_request_m3_s = -total_drain;
         c.pitch_moment_request_n_m = moment;
         c.allocated_drain_m3_s = a.flows_m3_s;

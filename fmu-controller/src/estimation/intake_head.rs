@@ -40,6 +40,7 @@ impl IntakeHeadObserver {
                 low_pass(self.correction_m, x, time_constant_s, period_s)
             }
             HeadEvidence::AtLeast(x) => x.max(self.correction_m),
+            HeadEvidence::Unusable => self.correction_m,
         }
         .clamp(-limit_m, limit_m);
         self.correction_m
@@ -77,6 +78,9 @@ mod tests {
         // stopped after delivering: a little below what it learned, once
         assert!((o.stopped(-3.0, 0.5) - 1.0).abs() < 1e-9);
         assert!((o.stopped(-3.0, 0.5) - 1.0).abs() < 1e-9);
+        // a lagging reading teaches nothing
+        let held = o.correction_m;
+        assert_eq!(o.update(HeadEvidence::Unusable, 0.5, 20.0, 0.02), held);
         // bounded
         assert_eq!(o.update(HeadEvidence::Equals(1e6), 0.0, 20.0, 0.02), 20.0);
     }

@@ -122,6 +122,8 @@ pub struct Estimator {
     /// Samples the baro bias has averaged.
     baro_bias_samples: u64,
     intake_head: IntakeHeadObserver,
+    /// The measured pump speed through the flow meter's lag (rad/s).
+    lagged_pump_speed_rad_s: Option<f64>,
     /// The gyro rates, low-passed (rad/s).
     rates_rad_s: Option<[f64; 3]>,
     /// The temperature readings, low-passed [outside air, lifting gas] (K).
@@ -150,6 +152,7 @@ impl Estimator {
             baro_bias_m: 0.0,
             baro_bias_samples: 0,
             intake_head: IntakeHeadObserver::new(-gains::INTAKE_HEAD_START_MARGIN_M),
+            lagged_pump_speed_rad_s: None,
             temperatures_k: None,
             rates_rad_s: None,
             vertical_motion: None,
@@ -202,12 +205,16 @@ impl Estimator {
             roll_rad: r.roll_rad,
             head_correction_m: 0.0,
         };
-        let head_correction_m = if hydraulics.pump_stopped(r.pump_speed_rad_s) {
+        // the pump speed through the flow meter's lag: the speed the reading belongs to
+        let lagged_speed_rad_s = self.lagged_pump_speed_rad_s.get_or_insert(r.pump_speed_rad_s);
+        *lagged_speed_rad_s = low_pass(*lagged_speed_rad_s, r.pump_speed_rad_s, gains::INTAKE_FLOW_METER_LAG_S, t);
+        let steady = (r.pump_speed_rad_s - *lagged_speed_rad_s).abs() <= gains::STEADY_PUMP_SPEED_BAND_RAD_S;
+        let head_correction_m = if r.pump_speed_rad_s <= gains::PUMP_STOPPED_SPEED_RAD_S {
             self.intake_head
                 .stopped(-gains::INTAKE_HEAD_START_MARGIN_M, gains::INTAKE_HEAD_RESTART_MARGIN_M)
         } else {
             self.intake_head.update(
-                hydraulics.intake_head_evidence(&route, r.pump_speed_rad_s, intake_m3_s),
+                hydraulics.intake_head_evidence(&route, r.pump_speed_rad_s, intake_m3_s, steady),
                 gains::INTAKE_HEAD_FILTER_S,
                 gains::INTAKE_HEAD_CORRECTION_LIMIT_M,
                 t,
