@@ -92,9 +92,11 @@ def test_ecos_flies_the_mission_as_our_master_in_its_coupling_order(system, ssp_
         # ... so it differs from our master by what our master computes between the two orders:
         coupling = abs(ours_early_commands[name] - ours[name])
         time_grid = abs(predicted[name] - ours_early_commands[name])
-        # both parts are real in every compared variable (so the equality above tells ecos's
-        # order apart from ours and from the variant's), and the coupling order is the larger
-        assert 0 < time_grid < coupling, (name, time_grid, coupling)
+        # both parts are real in every compared variable, so the equality above tells ecos's
+        # order apart from ours and from the variant's (which of the two is the larger differs
+        # by variable: on the issue-12 controller the time grid moves the total mass by
+        # 2.6e-4 kg, the coupling order by 2.4e-4 kg)
+        assert 0 < time_grid and 0 < coupling, (name, time_grid, coupling)
     # The coupling effect is small in altitude: the controller holds the terminal altitude
     # (with the issue-12 aerodynamic table the final altitudes differ by about 1e-6 m, with
     # the previous one by 2.5 cm).
