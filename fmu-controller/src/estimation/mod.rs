@@ -19,6 +19,7 @@
 pub mod intake_head;
 pub mod mass;
 pub mod pitch_moment;
+pub mod rate_tracker;
 pub mod vertical;
 pub mod vertical_motion;
 
@@ -36,6 +37,7 @@ use intake_head::IntakeHeadObserver;
 use mass::{AirData, MassInputs};
 use fmu_airship::aerodynamics::Aerodynamics;
 use pitch_moment::PitchMomentObserver;
+use rate_tracker::RateTracker;
 use vertical::HeavinessObserver;
 use vertical_motion::VerticalMotionFilter;
 
@@ -131,8 +133,8 @@ pub struct Estimator {
     /// Started at the first sample.
     vertical_motion: Option<VerticalMotionFilter>,
     previous_cargo_kg: Option<f64>,
-    /// The load-cell force and its rate, tracked (N, N/s).
-    load_cell_n: Option<[f64; 2]>,
+    /// The load-cell force (N), tracked.
+    load_cell: Option<RateTracker>,
     cargo_rate_kg_s: f64,
     /// Started at the first sample from the weigh-off.
     heaviness: Option<HeavinessObserver>,
@@ -157,7 +159,7 @@ impl Estimator {
             rates_rad_s: None,
             vertical_motion: None,
             previous_cargo_kg: None,
-            load_cell_n: None,
+            load_cell: None,
             cargo_rate_kg_s: 0.0,
             heaviness: None,
             pitch_moment: PitchMomentObserver::new(gains::PITCH_MOMENT_OBSERVER_S),
@@ -230,18 +232,16 @@ impl Estimator {
         });
         self.volumes_m3 = Some(volumes);
 
-        // cargo from the load cell: it carries m_c (g cos(theta) cos(phi) + a_up), the
-        // cargo's weight and its share of the ship's vertical acceleration (1 kg per
-        // 0.01 m/s^2, the whole descent's start)
-        // the force tracked with its rate (see gains::LOAD_CELL_TRACKER_BANDWIDTH_1_S)
-        let w = gains::LOAD_CELL_TRACKER_BANDWIDTH_1_S;
-        let [force_n, force_rate_n_s] = self.load_cell_n.get_or_insert([r.load_cell_force_n, 0.0]);
-        *force_n += *force_rate_n_s * t;
-        let innovation_n = r.load_cell_force_n - *force_n;
-        *force_n += 2.0 * w * t * innovation_n;
-        *force_rate_n_s += w * w * t * innovation_n;
+        // cargo from the load cell, its force tracked with its rate
+        // (gains::LOAD_CELL_TRACKER_BANDWIDTH_1_S): it carries m_c (g cos(theta) cos(phi) +
+        // a_up), the cargo's weight and its share of the ship's vertical acceleration (1 kg
+        // per 0.01 m/s^2, the whole descent's start)
+        let force_n = self
+            .load_cell
+            .get_or_insert(RateTracker::new(r.load_cell_force_n))
+            .update(r.load_cell_force_n, gains::LOAD_CELL_TRACKER_BANDWIDTH_1_S, t);
         let gravity_z = G * r.pitch_rad.cos() * r.roll_rad.cos() + acceleration_up_m_s2;
-        let cargo_kg = (*force_n / gravity_z).clamp(0.0, self.design.cargo_design_mass_kg);
+        let cargo_kg = (force_n / gravity_z).clamp(0.0, self.design.cargo_design_mass_kg);
         if let Some(previous) = self.previous_cargo_kg {
             let rate_kg_s = (cargo_kg - previous) / t;
             self.cargo_rate_kg_s = low_pass(self.cargo_rate_kg_s, rate_kg_s, gains::CARGO_RATE_FILTER_S, t);
