@@ -61,10 +61,15 @@ pub const DESCENT_DERIVATIVE_FILTER_S: f64 = 1.0;
 pub const HOVER_APPROACH_GAIN_1_S: f64 = 0.1;
 /// Ours: horizon T over which the mass balance removes a heaviness error while descending and
 /// hovering, Q = (m_sched - m) / (rho_w T) (s). The mass balance puts a first-order lag T in
-/// front of the PD: the loop T s^2 + (1 + Kd) s + Kp = 0 is critically damped at T = 1.25 s
-/// (double pole -0.8 1/s); the first guess, 5 s, gives s = -0.2 +- 0.35i, and in the closed
-/// loop the hover wandered 0.30 m during the cargo transfer instead of 0.04 m.
-pub const HOVER_MASS_HORIZON_S: f64 = 1.25;
+/// front of the PD: the loop T s^2 + (1 + Kd) s + Kp = 0 has s = -0.2 +- 0.35i at T = 5 s
+/// (damping 0.5). It was critically damped at T = 1.25 s (double pole -0.8 1/s), which is
+/// too fast for a measured climb rate: the estimate carries about +-5 mm/s at about 1 Hz, Kp
+/// and Kd make that +-0.01 m/s^2 of request, and at 1.25 s that was +-2 L/s of flow request.
+/// In TRIM the middle drain followed it (up to 20 reversals a minute over seeds 1-8) and the
+/// heaviness swung between the PD's bounds (+-6 kg), pump and drain taking turns. At 5 s the
+/// noise is a quarter, the middle drain reverses at most 4 times a minute, and with ideal
+/// information the mission's numbers move by less than 0.05 m and 0.05 deg.
+pub const HOVER_MASS_HORIZON_S: f64 = 5.0;
 /// Ours: low-pass time constant of the load-cell rate feedforward in BALANCE (s). The load
 /// cell carries the cargo's share of every acceleration of its attachment; the filtered
 /// rate halves the hover's altitude excursion during the transfer (0.04 m instead of 0.08 m).
@@ -119,10 +124,16 @@ pub const PUMP_RUN_UP_S: f64 = 1.5;
 /// line-inertance force on the hull, the measured climb rate answers within a few samples
 /// (+-0.5 mm/s at a 0.22 s period, while the heaviness estimate moved smoothly), and the
 /// descent PD (Kp, and Kd through its 1 s filter) turned that into a new drain request,
-/// 0.2..0.9 L/s and back every 11 samples. Filtered at 1 s the command cuts that loop's gain
-/// 28 times at 4.5 Hz; the slow hover loop, T_f T s^3 + T s^2 + (1 + Kd) s + Kp, stays
-/// stable (Routh: T (1 + Kd) = 2.5 > T_f T Kp = 1.0).
+/// 0.2..0.9 L/s and back every 11 samples. Filtered at 2 s the command cuts that loop's gain
+/// 57 times at 4.5 Hz; the slow hover loop, T_f T s^3 + T s^2 + (1 + Kd) s + Kp, stays
+/// stable (Routh: T (1 + Kd) = 10 > T_f T Kp = 8 at T = 5 s; at any T the filter must stay
+/// below (1 + Kd) / Kp = 2.5 s).
 pub const MIDDLE_DRAIN_FILTER_S: f64 = 2.0;
+/// Ours: deadband of the middle drain's positioner (of the stroke). The filtered request
+/// still wiggles by a few thousandths of opening on measurements (the climb-rate estimate's
+/// noise through the hover PD), each wiggle a reversal of the valve; typical positioners hold
+/// 0.1-1 % of the stroke. 0.5 % is a tenth of the 0.05 openings the hover drains at.
+pub const MIDDLE_DRAIN_DEADBAND: f64 = 0.005;
 /// Ours: a running pump with nothing to take in idles at this fraction of the speed whose
 /// shut-off head just lifts the water to the receiving tank. Near zero flow the delivery is
 /// Q = sqrt(surplus / (b + c)), about 6 L/s per metre of surplus head, so idling exactly at

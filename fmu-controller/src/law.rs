@@ -29,6 +29,7 @@ use crate::physics::{G, RHO_WATER};
 use crate::pid::Pid;
 use crate::low_pass::low_pass;
 use crate::pump_switch::PumpSwitch;
+use crate::valve_positioner::ValvePositioner;
 use serde::{Deserialize, Serialize};
 
 /// Where the inverse dynamics takes the pitch inertia from: the one difference between
@@ -354,6 +355,7 @@ pub struct Controller {
     pump: PumpSwitch,
     /// Middle-drain flow command after its low-pass (m^3/s, >= 0, phases 2-3).
     middle_drain_m3_s: f64,
+    middle_drain_valve: ValvePositioner,
     previous_drain_m3_s: [f64; 2],
 }
 
@@ -375,6 +377,7 @@ impl Controller {
                 .with_derivative_filter(gains::CLIMB_DERIVATIVE_FILTER_S),
             pump: PumpSwitch::new(gains::PUMP_SWITCH),
             middle_drain_m3_s: 0.0,
+            middle_drain_valve: ValvePositioner::new(gains::MIDDLE_DRAIN_DEADBAND),
             previous_drain_m3_s: [0.0; 2],
         }
     }
@@ -428,6 +431,7 @@ impl Controller {
                 }
                 self.previous_drain_m3_s = [0.0; 2];
                 self.middle_drain_m3_s = 0.0;
+                self.middle_drain_valve.shut();
                 self.pump.stop();
             }
             Phase::Descent | Phase::Balance | Phase::Trim => {}
@@ -489,12 +493,13 @@ impl Controller {
             // Algorithm 1: the descent takes water in only, its drains stay shut; a ship that
             // arrives heavy at the hover is lightened by the middle drain from BALANCE on,
             // also while the pump idles out its minimum on-time (its check valve holds), the
-            // command smoothed (see gains::MIDDLE_DRAIN_FILTER_S)
+            // command smoothed (see gains::MIDDLE_DRAIN_FILTER_S) and sent through the
+            // positioner's deadband (gains::MIDDLE_DRAIN_DEADBAND)
             let request_m3_s = (-flow).max(0.0);
             self.middle_drain_m3_s +=
                 self.period_s / gains::MIDDLE_DRAIN_FILTER_S * (request_m3_s - self.middle_drain_m3_s);
-            c.valve_openings[1] =
-                self.hydraulics.valve_opening(self.middle_drain_m3_s, m.tank_volumes_m3[1]);
+            let opening = self.hydraulics.valve_opening(self.middle_drain_m3_s, m.tank_volumes_m3[1]);
+            c.valve_openings[1] = self.middle_drain_valve.command(opening);
         }
         c
     }

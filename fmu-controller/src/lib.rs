@@ -3,7 +3,8 @@
 //! Plain safe Rust building blocks, one job each: [`phase`] (mission phase machine), [`pid`]
 //! (discrete PID), [`pump_switch`] (pump start/stop with minimum times), [`law`] (the control laws of Algorithm 1), [`allocation`] (bounded
 //! front/rear drain allocation), [`inverse`] (flows to pump and valve commands through the
-//! ballast system's own laws), [`gains`] (every tuning value), [`low_pass`] (the first-order filter they share). [`fmu`] wraps them as the
+//! ballast system's own laws), [`gains`] (every tuning value), [`low_pass`] (the first-order filter they share), [`valve_positioner`] (the middle drain's
+//! deadband). [`fmu`] wraps them as the
 //! FMUs [`fmu::ControllerVpa`] and [`fmu::ControllerFrozen`].
 
 pub mod allocation;
@@ -18,3 +19,4 @@ pub mod phase;
 pub mod physics;
 pub mod pid;
 pub mod pump_switch;
+pub mod valve_positioner;

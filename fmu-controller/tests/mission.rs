@@ -492,11 +492,6 @@ fn activity(log: &[Row]) -> Activity {
 /// `pump_switch::max_starts_per_minute` of the controller's minimum on and off times (3),
 /// [`MAX_VALVE_REVERSALS_PER_WINDOW`] per valve.
 fn assert_actuators_calm(variant: &str, log: &[Row]) {
-    assert_valves_calm(variant, log, &[0, 1, 2]);
-}
-
-/// [`assert_actuators_calm`] for the valves `checked` (0 front, 1 middle, 2 rear) only.
-fn assert_valves_calm(variant: &str, log: &[Row], checked: &[usize]) {
     let max_starts = max_starts_per_minute(&gains::PUMP_SWITCH);
     for phase in 1..=4 {
         assert!(log.iter().any(|r| r.phase == phase), "{variant}: phase {phase} not flown");
@@ -507,7 +502,7 @@ fn assert_valves_calm(variant: &str, log: &[Row], checked: &[usize]) {
         a.pump_starts, a.valve_reversals
     );
     assert!(a.pump_starts as f64 <= max_starts, "{variant}: {a:?}");
-    assert!(checked.iter().all(|&v| a.valve_reversals[v] <= MAX_VALVE_REVERSALS_PER_WINDOW), "{variant}: {a:?}");
+    assert!(a.valve_reversals.iter().all(|&n| n <= MAX_VALVE_REVERSALS_PER_WINDOW), "{variant}: {a:?}");
     // Algorithm 1: the descent takes water in only
     let descent: Vec<&Row> = log.iter().filter(|r| r.phase == 1).collect();
     let max_opening = descent.iter().flat_map(|r| r.valves).fold(0.0, f64::max);
@@ -594,10 +589,7 @@ fn mission_on_measurements_passes_with_both_controllers() {
     println!("{}", assert_accepted("controller_vpa (measured)", &vpa));
     println!("{}", assert_accepted("controller_frozen (measured)", &frozen));
     for (variant, log) in [("controller_vpa", &vpa), ("controller_frozen", &frozen)] {
-        // Not yet the middle valve: on measurements it reverses up to 18 times a minute in
-        // TRIM (issue 12; the README says so); the pump and the side valves are held to
-        // their bounds.
-        assert_valves_calm(variant, log, &[0, 2]);
+        assert_actuators_calm(variant, log);
         for (((estimate, _, unit), (max, rms)), (max_ok, rms_ok)) in
             ESTIMATES.iter().zip(estimate_errors(log)).zip(MEASURED_ESTIMATE_TOLERANCES)
         {
