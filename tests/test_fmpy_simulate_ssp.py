@@ -26,7 +26,8 @@ Its coupling order, read from its source (fmpy/ssp/simulation.py and ssd.py):
 - the .ssp's ParameterBindings are parsed (each .ssv validated) but never applied: only the
   ``parameter_set`` argument is, with ``component.variable`` names. We pass it the bindings
   (``bindings``); the nominal .ssv values equal the FMUs' start values, so on the nominal
-  mission this changes nothing, but it makes the run the system the .ssp describes.
+  mission this changes nothing, but it makes the run the system the .ssp describes. Its
+  Boolean values need Python bools (``literal``): it sets the literal "false" as true.
 
 So the prediction is our fmpy master on the OMSimulator variant with ``time_grid="summed"``
 and ``initial_inputs="zero"``, and fmpy must equal it to the last bit: the tolerance is zero.
@@ -52,12 +53,19 @@ START_S = 2.0  # the start compared step by step: the first-step zeros and 99 co
 CONTROLLER = ("controller.pump_speed_cmd", "controller.mission_phase", "controller.cargo_release")
 
 
+def literal(p: Parameter):
+    """The value fmpy's simulate_ssp sets for `p` as it means: it sets a Boolean to
+    ``value != 0.0`` (its own "TODO: convert literals"), so the parsed literal "false" would set
+    it true; a Python bool is set as it is."""
+    return p.value == "true" if p.type == "Boolean" else p.value
+
+
 def bindings(ssp: Path) -> ParameterSet:
     """The values of the .ssp's parameter bindings, as fmpy parses them, in the one form its
     simulate_ssp applies: a ParameterSet of ``component.variable`` names."""
     components = find_components(read_ssd(str(ssp)).system)
     return ParameterSet(parameters=[
-        Parameter(name=f"{component.name}.{p.name}", type=p.type, value=p.value)
+        Parameter(name=f"{component.name}.{p.name}", type=p.type, value=literal(p))
         for component in components for binding in component.parameterBindings
         for values in binding.parameterValues for p in values.parameters
     ])

@@ -225,9 +225,11 @@ def test_tools_run_flies_the_minimal_controller_with_its_own_law(minimal_fmu, ss
 
 def test_the_minimal_controllers_cargo_release_reaches_the_plant_one_step_later(minimal_fmu, ssp, tools_exe, tmp_path):
     """Started at the hover the law releases at its first sample; the airship sees the Boolean
-    one controller step later (Jacobi) and unloads from then on."""
+    one controller step later (Jacobi) and unloads from then on. On ideal sensors, so that the
+    first sample reads the start at rest as it is (on measurements the GNSS climb rate's
+    0.08 m/s noise decides at which sample the C law's 0.05 m/s release condition holds)."""
     csv = tmp_path / "release.csv"
-    done = run_cli(tools_exe, ssp("cargo_airship_vpa"), "--controller", minimal_fmu, "--stop-time", 2,
+    done = run_cli(tools_exe, ssp("cargo_airship_vpa_ideal"), "--controller", minimal_fmu, "--stop-time", 2,
                    "--record-interval", CONTROLLER_STEP_S, "--param", "airship.initial_altitude=3", "--out", csv)
     assert done.returncode == 0, done.stderr
     rows = read_csv(csv)

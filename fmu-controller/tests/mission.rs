@@ -149,10 +149,14 @@ fn ssp_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../ssp")
 }
 
-/// Flies the mission with `controller`, returns the 10 Hz log.
+/// Flies the mission with `controller` on the sensors of the .ssv (measurements), returns
+/// the log.
 fn fly(controller: Box<dyn Slave>) -> Vec<Row> {
     fly_with(controller, &[])
 }
+
+/// The sensors of the ideal-information configuration (ssp/ideal/sensors.ssv).
+const IDEAL_SENSORS: [(&str, Value); 1] = [("ideal", Value::Boolean(true))];
 
 /// Flies the mission with `controller` and the sensors' parameters of the .ssv replaced by
 /// `sensors` (name, value).
@@ -390,10 +394,10 @@ fn assert_accepted(variant: &str, log: &[Row]) -> String {
 }
 
 #[test]
-fn nominal_mission_passes_with_both_controllers() {
+fn nominal_mission_with_ideal_information_passes_with_both_controllers() {
     let (vpa, frozen) = std::thread::scope(|s| {
-        let vpa = s.spawn(|| fly(Box::new(ControllerVpa::default())));
-        let frozen = s.spawn(|| fly(Box::new(ControllerFrozen::default())));
+        let vpa = s.spawn(|| fly_with(Box::new(ControllerVpa::default()), &IDEAL_SENSORS));
+        let frozen = s.spawn(|| fly_with(Box::new(ControllerFrozen::default()), &IDEAL_SENSORS));
         (vpa.join().unwrap(), frozen.join().unwrap())
     });
     // the controllers' default weigh-off is the nominal start's static heaviness
@@ -534,7 +538,7 @@ fn duty_window_counts_the_busiest_minute_across_any_boundary() {
     assert_eq!(max_in_window(&[], 60.0), 0);
 }
 
-/// With every input the plant's truth (the .ssv sets the sensors ideal: ideal information) and
+/// With every input the plant's truth (ideal sensors: ideal information) and
 /// design data that match the plant, the estimates equal the truth within (max, RMS), in the
 /// order of [`ESTIMATES`]:
 /// - heaviness and mass: the load-cell tracker's transient where the 15 kg/s release starts
@@ -566,7 +570,7 @@ fn estimate_errors(log: &[Row]) -> [(f64, f64); 6] {
     })
 }
 
-/// On measurements (the sensors' defaults: noise, bias, lag, latency, resolution; seed 1)
+/// On measurements (the .ssv's sensors: noise, bias, lag, latency, resolution; seed 1)
 /// the estimates stay within (max, RMS) of the truth, in the order of [`ESTIMATES`]:
 /// - heaviness and mass: 1 kg RMS, the final-altitude criterion's 5 m being 1.3 kg of lift;
 ///   the levels' 1.2 mm noise is 0.6 kg per tank per sample, pulled in over 10 s, the full
@@ -580,10 +584,9 @@ const MEASURED_ESTIMATE_TOLERANCES: [(f64, f64); 6] =
 
 #[test]
 fn mission_on_measurements_passes_with_both_controllers() {
-    let measured = [("ideal", Value::Boolean(false)), ("seed", Value::Integer(1))];
     let (vpa, frozen) = std::thread::scope(|s| {
-        let vpa = s.spawn(|| fly_with(Box::new(ControllerVpa::default()), &measured));
-        let frozen = s.spawn(|| fly_with(Box::new(ControllerFrozen::default()), &measured));
+        let vpa = s.spawn(|| fly(Box::new(ControllerVpa::default())));
+        let frozen = s.spawn(|| fly(Box::new(ControllerFrozen::default())));
         (vpa.join().unwrap(), frozen.join().unwrap())
     });
     println!("{}", assert_accepted("controller_vpa (measured)", &vpa));

@@ -84,23 +84,73 @@ fn bundle(spec: &FmuSpec, xml: &str, out: &Path) -> Result<PathBuf> {
 /// The packaged systems: (file stem, controller FMU) for each of our controllers.
 pub const SYSTEMS: [(&str, &str); 2] = [("cargo_airship_vpa", "controller_vpa"), ("cargo_airship_frozen", "controller_frozen")];
 
+/// The sensors a packaged system flies with: the sensors FMU's defaults (noise, bias, lag;
+/// `ssp/sensors.ssv`), or ideal sensors that pass the truth through (`ssp/ideal/sensors.ssv`:
+/// the ideal-information configuration, comparable with the paper).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Sensors {
+    Measured,
+    Ideal,
+}
+
+impl Sensors {
+    pub const ALL: [Sensors; 2] = [Sensors::Measured, Sensors::Ideal];
+
+    /// What the file stem of a system adds for this configuration.
+    pub fn suffix(self) -> &'static str {
+        match self {
+            Sensors::Measured => "",
+            Sensors::Ideal => "_ideal",
+        }
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Sensors::Measured => "measured",
+            Sensors::Ideal => "ideal",
+        }
+    }
+
+    /// What a reader of results needs to know about this configuration.
+    pub fn description(self) -> &'static str {
+        match self {
+            Sensors::Measured => {
+                "the controllers read the sensors FMU's outputs with their noise, bias, lag and \
+                 resolution (sensor seed 1; the noise study draws its own seeds)"
+            }
+            Sensors::Ideal => {
+                "ideal information: every sensor reading is its truth, as the paper's controller \
+                 used the simulation's own values"
+            }
+        }
+    }
+
+    /// The folder of this configuration's sensors.ssv.
+    fn ssv_dir(self, ssp: &Path) -> PathBuf {
+        match self {
+            Sensors::Measured => ssp.to_owned(),
+            Sensors::Ideal => ssp.join("ideal"),
+        }
+    }
+}
+
 /// What the file of the OMSimulator variant of a system adds to its stem.
 const OMSIMULATOR_SUFFIX: &str = "_omsimulator";
 
-/// Package `ssp/SystemStructure.ssd` (or its `variant`) with its .ssv files, the plant FMUs
-/// from `fmu_dir` and `controller` as its controller into `out`.
-pub fn package_system(out: &Path, variant: SsdVariant, fmu_dir: &Path, controller: &Path) -> Result<()> {
+/// Package `ssp/SystemStructure.ssd` (or its `variant`) with its .ssv files (the sensors' of
+/// `sensors`), the plant FMUs from `fmu_dir` and `controller` as its controller into `out`.
+pub fn package_system(out: &Path, variant: SsdVariant, sensors: Sensors, fmu_dir: &Path, controller: &Path) -> Result<()> {
     let ssp = fmus::workspace_root().join("ssp");
     let airship = fmu_dir.join("airship.fmu");
     let sbs = fmu_dir.join("sbs.fmu");
-    let sensors = fmu_dir.join("sensors.fmu");
+    let sensors_fmu = fmu_dir.join("sensors.fmu");
     let packaged = [
         airship_cosim::ssp::PackagedFmu { source: "resources/airship.fmu", path: &airship },
         airship_cosim::ssp::PackagedFmu { source: "resources/sbs.fmu", path: &sbs },
-        airship_cosim::ssp::PackagedFmu { source: "resources/sensors.fmu", path: &sensors },
+        airship_cosim::ssp::PackagedFmu { source: "resources/sensors.fmu", path: &sensors_fmu },
         airship_cosim::ssp::PackagedFmu { source: "resources/controller.fmu", path: controller },
     ];
-    let ssv = [ssp.join("airship.ssv"), ssp.join("sbs.ssv"), ssp.join("sensors.ssv")];
+    let ssv = [ssp.join("airship.ssv"), ssp.join("sbs.ssv"), sensors.ssv_dir(&ssp).join("sensors.ssv")];
     let ssv: Vec<&Path> = ssv.iter().map(PathBuf::as_path).collect();
     airship_cosim::ssp::write_ssp(out, &ssp.join("SystemStructure.ssd"), variant, &packaged, &ssv)
         .with_context(|| format!("packaging {}", out.display()))?;
@@ -108,22 +158,24 @@ pub fn package_system(out: &Path, variant: SsdVariant, fmu_dir: &Path, controlle
     Ok(())
 }
 
-/// Package each system of ours (`SYSTEMS`) into `out` from the FMUs in `fmu_dir`: the .ssd as
-/// written (`<stem>.ssp`) and its OMSimulator variant (`<stem>_omsimulator.ssp`). Returns the
-/// paths of the former.
+/// Package each system of ours (`SYSTEMS`) in each sensor configuration into `out` from the
+/// FMUs in `fmu_dir`: the .ssd as written (`<stem><suffix>.ssp`) and its OMSimulator variant
+/// (`<stem><suffix>_omsimulator.ssp`). Returns the paths of the former.
 pub fn package_systems(out: &Path, fmu_dir: &Path) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    SYSTEMS
-        .iter()
-        .map(|(stem, controller)| {
-            let controller = fmu_dir.join(format!("{controller}.fmu"));
+    let mut paths = Vec::new();
+    for (stem, controller) in SYSTEMS {
+        let controller = fmu_dir.join(format!("{controller}.fmu"));
+        for sensors in Sensors::ALL {
+            let stem = format!("{stem}{}", sensors.suffix());
             let path = out.join(format!("{stem}.ssp"));
-            package_system(&path, SsdVariant::AsWritten, fmu_dir, &controller)?;
+            package_system(&path, SsdVariant::AsWritten, sensors, fmu_dir, &controller)?;
             let omsimulator = out.join(format!("{stem}{OMSIMULATOR_SUFFIX}.ssp"));
-            package_system(&omsimulator, SsdVariant::OmSimulator, fmu_dir, &controller)?;
-            Ok(path)
-        })
-        .collect()
+            package_system(&omsimulator, SsdVariant::OmSimulator, sensors, fmu_dir, &controller)?;
+            paths.push(path);
+        }
+    }
+    Ok(paths)
 }
 
 /// Build and bundle the FMUs (all, or those named in `only`) into `out`, and refresh the

@@ -152,7 +152,8 @@ fn run(ssp: &Path, controller: Option<PathBuf>, out: &Path, args: &RunArgs) -> R
     Ok(())
 }
 
-/// Flies the nominal mission with both controllers (acceptance table, CSV, JSON, figures),
+/// Flies the nominal mission with both controllers, on measurements (the default sensors)
+/// and with ideal information (acceptance table beside the paper's rows, CSV, JSON, figures),
 /// then the same systems to 2400 s for the equilibrium check. The exit status follows the
 /// Table 5 acceptance; the equilibrium check is printed and recorded beside it.
 fn mission(ssp_dir: &Path, out: &Path, args: &RunArgs) -> Result<bool> {
@@ -161,40 +162,47 @@ fn mission(ssp_dir: &Path, out: &Path, args: &RunArgs) -> Result<bool> {
     let equilibrium_options = Options { stop_time: Some(metrics::EQUILIBRIUM_STOP_TIME_S), ..args.options() };
     let mut flights = Vec::new();
     for (stem, controller) in bundle::SYSTEMS {
-        let simulation = Simulation::open(&ssp_dir.join(format!("{stem}.ssp")), &[])?;
-        let fly = |options: &Options, csv: PathBuf| -> Result<airship_cosim::Flight> {
-            let flight = mission::fly(&simulation, options, &mission::FIGURE_COLUMNS, Some(&csv))?;
-            if let Some(failure) = &flight.failure {
-                eprintln!("{controller}: {failure} (rows up to it in {})", csv.display());
-            }
-            Ok(flight)
-        };
-        let flight = fly(&options, out.join(format!("{controller}.csv")))?;
-        let equilibrium = fly(&equilibrium_options, out.join(format!("{controller}_equilibrium.csv")))?.equilibrium();
-        flights.push((controller, flight, equilibrium));
+        for sensors in bundle::Sensors::ALL {
+            // the case: `controller_vpa` on measurements, `controller_vpa_ideal` with ideal information
+            let case = format!("{controller}{}", sensors.suffix());
+            let simulation = Simulation::open(&ssp_dir.join(format!("{stem}{}.ssp", sensors.suffix())), &[])?;
+            let fly = |options: &Options, csv: PathBuf| -> Result<airship_cosim::Flight> {
+                let flight = mission::fly(&simulation, options, &mission::FIGURE_COLUMNS, Some(&csv))?;
+                if let Some(failure) = &flight.failure {
+                    eprintln!("{case}: {failure} (rows up to it in {})", csv.display());
+                }
+                Ok(flight)
+            };
+            let flight = fly(&options, out.join(format!("{case}.csv")))?;
+            let equilibrium = fly(&equilibrium_options, out.join(format!("{case}_equilibrium.csv")))?.equilibrium();
+            let label = format!("{controller} ({})", sensors.label());
+            flights.push((case, label, controller, sensors, flight, equilibrium));
+        }
     }
     let rows: Vec<_> = flights
         .iter()
-        .map(|(c, f, _)| {
-            let paper = if *c == "controller_vpa" { &mission::PAPER_VPA } else { &mission::PAPER_FROZEN };
-            (*c, &f.acceptance, Some(paper))
+        .map(|(_, label, controller, sensors, f, _)| {
+            // the paper's row after each controller's last configuration
+            let last = *sensors == bundle::Sensors::ALL[bundle::Sensors::ALL.len() - 1];
+            let paper = if *controller == "controller_vpa" { &mission::PAPER_VPA } else { &mission::PAPER_FROZEN };
+            (label.as_str(), &f.acceptance, last.then_some(paper))
         })
         .collect();
     print!("{}", mission::acceptance_table(&rows));
-    let equilibria: Vec<_> = flights.iter().map(|(c, _, e)| (*c, e)).collect();
+    let equilibria: Vec<_> = flights.iter().map(|(_, label, _, _, _, e)| (label.as_str(), e)).collect();
     print!("{}", mission::equilibrium_table(&equilibria));
     let json: serde_json::Map<String, serde_json::Value> = flights
         .iter()
-        .map(|(c, f, e)| (c.to_string(), serde_json::json!({ "mission": &f.acceptance, "equilibrium": e })))
+        .map(|(case, _, _, _, f, e)| (case.clone(), serde_json::json!({ "mission": &f.acceptance, "equilibrium": e })))
         .collect();
     let json_path = out.join("acceptance.json");
     std::fs::write(&json_path, serde_json::to_string_pretty(&json)? + "\n")?;
-    let labelled: Vec<(&str, &airship_cosim::Flight)> = flights.iter().map(|(c, f, _)| (*c, f)).collect();
+    let labelled: Vec<(&str, &airship_cosim::Flight)> = flights.iter().map(|(_, label, _, _, f, _)| (label.as_str(), f)).collect();
     for path in mission::write_mission_figure(&labelled, out)? {
         println!("wrote {}", path.display());
     }
     println!("wrote {}", json_path.display());
-    Ok(flights.iter().all(|(_, f, _)| f.acceptance.pass))
+    Ok(flights.iter().all(|(_, _, _, _, f, _)| f.acceptance.pass))
 }
 
 /// `error: ...` with each cause that the message does not already contain (several errors

@@ -56,17 +56,17 @@ pub const PAPER_FROZEN: PaperRow = PaperRow {
 /// initiation. The paper gives one pitch RMS per case (its window is not stated).
 pub fn acceptance_table(rows: &[(&str, &Acceptance, Option<&PaperRow>)]) -> String {
     let mut text = format!(
-        "{:<26} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10} {:>16} {:>9} {:>10}\n",
+        "{:<30} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10} {:>16} {:>9} {:>10}\n",
         "case", "alt err", "RMS", "RMS", "RMS", "sat", "resid", "resid max", "settle s", "ballast"
     );
     text.push_str(&format!(
-        "{:<26} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10} {:>16} {:>9} {:>10} {:>4}\n",
+        "{:<30} {:>9} {:>9} {:>9} {:>9} {:>8} {:>10} {:>16} {:>9} {:>10} {:>4}\n",
         "", "m", "climb+300", "last 300", "phase 4", "frac", "P95", "(t s)", "of climb", "kg", "pass"
     ));
     let opt = |v: Option<f64>, decimals: usize| v.map_or("-".to_owned(), |t| format!("{t:.decimals$}"));
     for (label, a, paper) in rows {
         text.push_str(&format!(
-            "{:<26} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>8.3} {:>10.5} {:>16} {:>9} {:>10.2} {:>4}\n",
+            "{:<30} {:>9.3} {:>9.3} {:>9.3} {:>9.3} {:>8.3} {:>10.5} {:>16} {:>9} {:>10.2} {:>4}\n",
             label,
             a.altitude_error_m,
             a.pitch_rms_deg,
@@ -81,7 +81,7 @@ pub fn acceptance_table(rows: &[(&str, &Acceptance, Option<&PaperRow>)]) -> Stri
         ));
         if let Some(p) = paper {
             text.push_str(&format!(
-                "{:<26} {:>9.3} {:>9.3} {:>9} {:>9} {:>8.3} {:>10.5} {:>16} {:>9} {:>10} {:>4}\n",
+                "{:<30} {:>9.3} {:>9.3} {:>9} {:>9} {:>8.3} {:>10.5} {:>16} {:>9} {:>10} {:>4}\n",
                 "  paper",
                 p.altitude_error_m,
                 p.pitch_rms_deg,
@@ -96,7 +96,7 @@ pub fn acceptance_table(rows: &[(&str, &Acceptance, Option<&PaperRow>)]) -> Stri
             ));
         }
         for failure in &a.failures {
-            text.push_str(&format!("{:<26} fails: {failure}\n", ""));
+            text.push_str(&format!("{:<30} fails: {failure}\n", ""));
         }
     }
     text
@@ -114,12 +114,12 @@ pub fn equilibrium_table(rows: &[(&str, &Equilibrium)]) -> String {
         metrics::TARGET_PITCH_DEG
     );
     text.push_str(&format!(
-        "{:<26} {:>18} {:>20} {:>11} {:>12} {:>5}\n",
+        "{:<30} {:>18} {:>20} {:>11} {:>12} {:>5}\n",
         "case", "max |dh| m (t s)", "max |dtheta| (t s)", "h end m", "theta end", "pass"
     ));
     for (label, e) in rows {
         text.push_str(&format!(
-            "{:<26} {:>18} {:>20} {:>11.2} {:>12.3} {:>5}\n",
+            "{:<30} {:>18} {:>20} {:>11.2} {:>12.3} {:>5}\n",
             label,
             format!("{:.2} ({:.1})", e.max_altitude_deviation_m, e.max_altitude_deviation_time_s),
             format!("{:.3} ({:.1})", e.max_pitch_deviation_deg, e.max_pitch_deviation_time_s),
@@ -128,7 +128,7 @@ pub fn equilibrium_table(rows: &[(&str, &Equilibrium)]) -> String {
             if e.pass { "yes" } else { "NO" }
         ));
         for failure in &e.failures {
-            text.push_str(&format!("{:<26} fails: {failure}\n", ""));
+            text.push_str(&format!("{:<30} fails: {failure}\n", ""));
         }
     }
     text

@@ -116,7 +116,9 @@ mod tests {
         let ssp = workspace_ssp();
         for entry in std::fs::read_dir(&ssp).unwrap() {
             let path = entry.unwrap().path();
-            std::fs::copy(&path, dir.path().join(path.file_name().unwrap())).unwrap();
+            if path.is_file() {
+                std::fs::copy(&path, dir.path().join(path.file_name().unwrap())).unwrap();
+            }
         }
         let variant = dir.path().join("SystemStructure.ssd");
         std::fs::write(&variant, for_omsimulator(&source()).unwrap()).unwrap();

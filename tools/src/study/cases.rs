@@ -8,7 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::bundle::SYSTEMS;
+use crate::bundle::{Sensors, SYSTEMS};
 use airship_cosim::master::{Options, Simulation};
 use airship_cosim::metrics::Acceptance;
 use airship_cosim::{Flight, ACCEPTANCE_COLUMNS};
@@ -58,6 +58,11 @@ impl Controller {
     }
 }
 
+/// The packaged system of controller `c` with `sensors` in `ssp_dir`.
+fn system_path(ssp_dir: &Path, c: Controller, sensors: Sensors) -> PathBuf {
+    ssp_dir.join(format!("{}{}.ssp", c.system_stem(), sensors.suffix()))
+}
+
 /// The seed of a randomly drawn case: a ChaCha8 generator seeded with `seed` on `stream`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct CaseSeed {
@@ -86,20 +91,22 @@ pub use airship_cosim::parameter;
 /// The two packaged systems, opened once; each serves many parallel runs.
 pub struct Systems {
     ssp_dir: PathBuf,
+    sensors: Sensors,
     vpa: Simulation,
     frozen: Simulation,
 }
 
 impl Systems {
-    pub fn open(ssp_dir: &Path) -> Result<Systems> {
+    /// Opens both controllers' systems in the `sensors` configuration.
+    pub fn open(ssp_dir: &Path, sensors: Sensors) -> Result<Systems> {
         let open = |c: Controller| -> Result<Simulation> {
-            let path = ssp_dir.join(format!("{}.ssp", c.system_stem()));
+            let path = system_path(ssp_dir, c, sensors);
             if !path.is_file() {
                 bail!("{} is missing: run `tools build` first", path.display());
             }
             Simulation::open(&path, &[]).with_context(|| format!("opening {}", path.display()))
         };
-        Ok(Systems { ssp_dir: ssp_dir.to_owned(), vpa: open(Controller::Vpa)?, frozen: open(Controller::Frozen)? })
+        Ok(Systems { ssp_dir: ssp_dir.to_owned(), sensors, vpa: open(Controller::Vpa)?, frozen: open(Controller::Frozen)? })
     }
 
     pub fn simulation(&self, c: Controller) -> &Simulation {
@@ -110,7 +117,7 @@ impl Systems {
     }
 
     pub fn ssp_path(&self, c: Controller) -> PathBuf {
-        self.ssp_dir.join(format!("{}.ssp", c.system_stem()))
+        system_path(&self.ssp_dir, c, self.sensors)
     }
 
     /// The value the nominal run gives a Real parameter ([`Simulation::nominal`]).

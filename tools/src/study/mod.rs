@@ -23,6 +23,7 @@ use std::time::Instant;
 use anyhow::{Context as _, Result};
 use clap::ValueEnum;
 
+use crate::bundle::Sensors;
 use cases::Systems;
 use report::{FigureRef, Summary};
 
@@ -87,6 +88,10 @@ pub struct StudyArgs {
     /// Folder with cargo_airship_vpa.ssp and cargo_airship_frozen.ssp (from `tools build`).
     #[arg(long, default_value = "out/ssp")]
     pub ssp_dir: PathBuf,
+    /// The sensors the systems fly with: the sensors FMU's noise, bias and lag (`measured`),
+    /// or the truth (`ideal`, the `_ideal.ssp` systems: ideal information, as in the paper).
+    #[arg(long, value_enum, default_value = "measured")]
+    pub sensors: Sensors,
     /// The moc FMU, for the `moc` study.
     #[arg(long, default_value = "out/fmu/moc.fmu")]
     pub moc_fmu: PathBuf,
@@ -167,7 +172,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         pool = pool.num_threads(jobs);
     }
     let pool = pool.build().context("building the thread pool")?;
-    let systems = if names.iter().any(|n| *n != StudyName::Moc) { Some(Systems::open(&args.ssp_dir)?) } else { None };
+    let systems = if names.iter().any(|n| *n != StudyName::Moc) { Some(Systems::open(&args.ssp_dir, args.sensors)?) } else { None };
     // fail before hours of other studies, not after them
     if let (Some(systems), true) = (&systems, names.contains(&StudyName::Noise)) {
         noise::require_sensors(systems)?;
@@ -195,7 +200,7 @@ pub fn run(args: &StudyArgs) -> Result<()> {
         }
     }
     let order: Vec<&str> = StudyName::EVERY.iter().map(|n| n.folder()).collect();
-    let report = report::write_report(&args.out, &order)?;
+    let report = report::write_report(&args.out, &order, args.sensors)?;
     println!("total {:.1} s; report {}", started.elapsed().as_secs_f64(), report.display());
     Ok(())
 }

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::cases::Outcome;
 use airship_cosim::metrics::Acceptance;
+use crate::bundle::Sensors;
 use crate::mission::PaperRow;
 
 /// Does our number support the paper's claim?
@@ -279,8 +280,9 @@ fn cell(text: &str) -> String {
     text.replace('|', "\\|").replace('\n', " ")
 }
 
-/// `report.md` in `root` from the `summary.json` of every study in `order` found there.
-pub fn write_report(root: &Path, order: &[&str]) -> Result<PathBuf> {
+/// `report.md` in `root` from the `summary.json` of every study in `order` found there, all
+/// flown with `sensors`.
+pub fn write_report(root: &Path, order: &[&str], sensors: Sensors) -> Result<PathBuf> {
     let mut summaries = Vec::new();
     let mut missing = Vec::new();
     for name in order {
@@ -297,6 +299,7 @@ pub fn write_report(root: &Path, order: &[&str]) -> Result<PathBuf> {
          controller tuning differ from the paper's, so the numbers differ in detail; the verdict says \
          whether ours supports the paper's claim, by the test stated beside it.\n\n",
     );
+    md.push_str(&format!("Sensors: **{}**, {}.\n\n", sensors.label(), sensors.description()));
     if !missing.is_empty() {
         md.push_str(&format!("Not run yet: {}.\n\n", missing.iter().map(|m| format!("`{m}`")).collect::<Vec<_>>().join(", ")));
     }
