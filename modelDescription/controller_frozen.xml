@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="controller_frozen" guid="{eaca61d1-0129-f605-5764-5bfe0a8d4608}" description="Frozen-inertia mission controller of the cargo airship (paper Algorithm 1, fair ablation): identical to controller_vpa except that the inverse dynamics uses I_yy = 6.674e5 kg m2 and no inertia-rate term. 50 Hz." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="controller_frozen" guid="{41d3624f-13a3-7aa7-44cb-14f504d27af6}" description="Frozen-inertia mission controller of the cargo airship (paper Algorithm 1, fair ablation): identical to controller_vpa except that the inverse dynamics uses I_yy = 6.674e5 kg m2 and no inertia-rate term. 50 Hz." generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="controller_frozen" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -417,6 +417,18 @@
     <ScalarVariable name="pitch_moment_estimate" valueReference="87" description="Observed persisting pitching moment about O_b besides gravity (nose up positive)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
+    <!-- Index 89 -->
+    <ScalarVariable name="ballast_plan_status" valueReference="88" description="Ballast plan of the cargo transfer, made on entering BALANCE from the weighed cargo: 0 not made yet, 1 feasible, 2 the water exceeds the tanks, 3 the climb's trim is out of reach (ballast_plan.rs)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- Index 90 -->
+    <ScalarVariable name="planned_hover_water" valueReference="89" description="Planned water after the transfer, neutral at the hover" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- Index 91 -->
+    <ScalarVariable name="planned_end_water" valueReference="90" description="Planned water at the end of the climb, neutral at 167 m and 12 deg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -448,6 +460,9 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
@@ -478,6 +493,9 @@
       <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
       <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

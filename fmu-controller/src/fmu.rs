@@ -13,11 +13,15 @@
 use fmi2_export::{Context, Fmi2Model, Model, ModelError, StepWork};
 use serde::{Deserialize, Serialize};
 
+use crate::ballast_plan::{BallastPlan, Feasibility};
 use crate::design::DesignData;
 use crate::estimation::mass::AirData;
 use crate::estimation::{Estimator, Readings};
 use crate::inverse::Hydraulics;
+use crate::gains;
 use crate::law::{Commands, Controller, Measurements, PitchInertia};
+use crate::phase::Phase;
+use crate::physics::G;
 
 /// Declares one controller FMU type. Both variants come from this single declaration and
 /// differ only in the [`PitchInertia`] their law uses (SPEC section 7).
@@ -227,6 +231,15 @@ pub struct $name {
     /// Observed persisting pitching moment about O_b besides gravity (nose up positive)
     #[var(causality = "output", unit = "N.m")]
     pub pitch_moment_estimate: f64,
+    /// Ballast plan of the cargo transfer, made on entering BALANCE from the weighed cargo: 0 not made yet, 1 feasible, 2 the water exceeds the tanks, 3 the climb's trim is out of reach (ballast_plan.rs)
+    #[var(causality = "output")]
+    pub ballast_plan_status: i32,
+    /// Planned water after the transfer, neutral at the hover
+    #[var(causality = "output", unit = "kg")]
+    pub planned_hover_water: f64,
+    /// Planned water at the end of the climb, neutral at 167 m and 12 deg
+    #[var(causality = "output", unit = "kg")]
+    pub planned_end_water: f64,
 
     controller: Option<(Controller, Estimator)>,
     samples_done: u64,
@@ -275,6 +288,40 @@ impl $name {
         self.pitch_moment_estimate = e.persisting_pitch_moment_n_m;
     }
 
+    /// The ballast plan for the cargo the load cell weighs at the hover (published, logged).
+    fn plan_ballast(&mut self, ctx: &Context, e: &Measurements, air: &AirData, hydraulics: &Hydraulics) {
+        let cargo_kg = e.connection_force_n / G;
+        let design = self.design_data();
+        let climb_m = gains::CLIMB_ALTITUDE_M - e.altitude_m;
+        let plan = BallastPlan::new(&design, &hydraulics.tank_layout(), air, climb_m, gains::CLIMB_PITCH_RAD);
+        self.ballast_plan_status = match plan.feasibility {
+            Feasibility::Feasible => 1,
+            Feasibility::ExceedsCapacity { .. } => 2,
+            Feasibility::TrimUnreachable { .. } => 3,
+        };
+        self.planned_hover_water = plan.hover_water_kg();
+        self.planned_end_water = plan.hover_water_kg() - plan.climb_drain_kg();
+        let message = format!(
+            "ballast plan for {cargo_kg:.1} kg of cargo: {:.1} kg of water at the hover [{:.1}, {:.1}, {:.1}], \
+             {:.1} kg at {} m [{:.1}, {:.1}, {:.1}]: {:?}",
+            plan.hover_water_kg(),
+            plan.hover_kg[0],
+            plan.hover_kg[1],
+            plan.hover_kg[2],
+            self.planned_end_water,
+            gains::CLIMB_ALTITUDE_M,
+            plan.end_kg[0],
+            plan.end_kg[1],
+            plan.end_kg[2],
+            plan.feasibility
+        );
+        if plan.feasibility == Feasibility::Feasible {
+            ctx.log_info(&message);
+        } else {
+            ctx.log_warning(&message);
+        }
+    }
+
     fn design_data(&self) -> DesignData {
         DesignData {
             structure_mass_kg: self.structural_mass,
@@ -314,9 +361,13 @@ impl $name {
             // a rejected sample leaves the estimator untouched too
             let mut next = estimator.clone();
             let estimates = next.update(&readings, self.fill_split, controller.hydraulics());
+            let before = controller.phase();
             let commands = controller.step(&estimates)?;
             *estimator = next;
             self.publish_estimates(&estimates);
+            if before == Phase::Descent && controller.phase() == Phase::Balance {
+                self.plan_ballast(ctx, &estimates, &readings.air, controller.hydraulics());
+            }
             Ok(commands)
         });
         match result {

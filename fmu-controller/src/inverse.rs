@@ -5,6 +5,7 @@
 //! law, fill routing), evaluated with the controller's copy of the sbs parameters, so the
 //! controller inverts exactly the plant it commands when the parameters agree.
 
+use crate::ballast_plan::TankLayout;
 use fmu_sbs::drain::Drain;
 use fmu_sbs::pump::Pump;
 use fmu_sbs::tanks::{Tank, Tanks};
@@ -36,6 +37,14 @@ impl Hydraulics {
     /// Tank capacities [front, middle, rear] (m^3).
     pub fn capacities_m3(&self) -> [f64; 3] {
         self.tanks.map(|t| t.capacity_m3)
+    }
+
+    /// The tanks' reference points [x, z] and capacities, for the ballast plan.
+    pub fn tank_layout(&self) -> TankLayout {
+        TankLayout {
+            positions_m: self.tanks.map(|t| [t.position_m[0], t.position_m[2]]),
+            capacities_m3: self.capacities_m3(),
+        }
     }
 
     /// Body x of the front and rear drains (m), the lever arms of their jet reactions.

@@ -130,6 +130,9 @@ struct Row {
     finite: bool,
     /// A row of the 10 Hz log the acceptance criteria are computed on.
     ten_hz: bool,
+    /// The controller's ballast plan: its status and the water it plans for the end (kg).
+    plan_status: i32,
+    planned_end_water_kg: f64,
     /// The controller's estimates and the plant's truth, in the order of [`ESTIMATES`].
     estimates: [f64; 6],
     truths: [f64; 6],
@@ -250,6 +253,8 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
         r(CONTROLLER, "valve_front_cmd"),
         r(CONTROLLER, "valve_middle_cmd"),
         r(CONTROLLER, "valve_rear_cmd"),
+        r(CONTROLLER, "ballast_plan_status"),
+        r(CONTROLLER, "planned_end_water"),
     ];
     let estimates = ESTIMATES.map(|(estimate, truth, _)| (r(CONTROLLER, estimate), r(0, truth)));
     let base_steps = (STOP_S / BASE_STEP_S).round() as usize;
@@ -273,6 +278,8 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
                 residual: v[5],
                 ballast_kg: v[6],
                 drains_m3_s: [v[7], v[8]],
+                plan_status: v[16] as i32,
+                planned_end_water_kg: v[17],
                 finite: v.iter().all(|x| x.is_finite()),
                 ten_hz: k % LOG_EVERY_BASE_STEPS == 0,
                 estimates: estimates.map(|((i, vr), _)| slaves[i].get(vr).as_f64()),
@@ -304,6 +311,21 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
         }
     }
     log
+}
+
+/// The ballast plan is made on entering BALANCE, finds the nominal transfer feasible, and the
+/// mission ends within 5 kg of the water it planned for 167 m (the plan is static: the climb's
+/// glide still holds the ship about 1 kg up at 1201 s, and the air data it planned with are
+/// the hover's readings, their biases a few tenths of a kilogram each). Returns the plan's
+/// end water and the final ballast.
+fn assert_plan_held(variant: &str, log: &[Row]) -> (f64, f64) {
+    for r in log {
+        let expected = if r.phase >= 2 { 1 } else { 0 };
+        assert_eq!(r.plan_status, expected, "{variant}: plan status at {} s", r.time_s);
+    }
+    let last = log.last().unwrap();
+    assert!((last.planned_end_water_kg - last.ballast_kg).abs() < 5.0, "{variant}: planned {} kg, ends with {} kg", last.planned_end_water_kg, last.ballast_kg);
+    (last.planned_end_water_kg, last.ballast_kg)
 }
 
 /// Asserts SPEC 10 / paper Table 5 on a log and returns a summary line.
@@ -407,6 +429,7 @@ fn nominal_mission_with_ideal_information_passes_with_both_controllers() {
     println!("{}", assert_accepted("controller_frozen", &frozen));
     for (variant, log) in [("controller_vpa", &vpa), ("controller_frozen", &frozen)] {
         assert_actuators_calm(variant, log);
+        println!("{variant}: planned and final water {:?} kg", assert_plan_held(variant, log));
         for (((estimate, _, unit), (max, rms)), (max_ok, rms_ok)) in
             ESTIMATES.iter().zip(estimate_errors(log)).zip(IDEAL_ESTIMATE_TOLERANCES)
         {
@@ -593,6 +616,7 @@ fn mission_on_measurements_passes_with_both_controllers() {
     println!("{}", assert_accepted("controller_frozen (measured)", &frozen));
     for (variant, log) in [("controller_vpa", &vpa), ("controller_frozen", &frozen)] {
         assert_actuators_calm(variant, log);
+        println!("{variant} (measured): planned and final water {:?} kg", assert_plan_held(variant, log));
         for (((estimate, _, unit), (max, rms)), (max_ok, rms_ok)) in
             ESTIMATES.iter().zip(estimate_errors(log)).zip(MEASURED_ESTIMATE_TOLERANCES)
         {
