@@ -83,10 +83,12 @@ impl Hydraulics {
     }
 
     /// Speed of a running pump that takes nothing in: `fraction` (< 1) of the speed whose
-    /// shut-off head just lifts the water to the receiving tank, so the check valve holds.
+    /// shut-off head just lifts the water to the receiving tank, so the check valve holds; at
+    /// most the rated speed (above the shut-off head of its rated speed it lifts nothing
+    /// anyway, and the sbs would clamp the command with a warning).
     pub fn idle_pump_speed_rad_s(&self, fraction: f64, route: &Route) -> f64 {
         let head_m = self.receiving_head_m(route).max(0.0);
-        fraction * self.pump.rated_speed_rad_s * (head_m / self.pump.max_head_m).sqrt()
+        (fraction * self.pump.rated_speed_rad_s * (head_m / self.pump.max_head_m).sqrt()).min(self.pump.rated_speed_rad_s)
     }
 
     /// Forward model, the sbs's own routing and drain laws: the tank volumes after
@@ -210,6 +212,7 @@ mod tests {
         // rated speed, not more
         let high = Route { altitude_m: 200.0, ..route(0.5, volumes, 0.0) };
         assert_eq!(h.pump_speed_rad_s(0.005, &high), SbsParams::default().pump_rated_speed_rad_s);
+        assert_eq!(h.idle_pump_speed_rad_s(0.9, &high), SbsParams::default().pump_rated_speed_rad_s);
 
         // the intake head a measured operating point implies: the plant's pump delivering at
         // 50 m, the controller believing 48.5 m
