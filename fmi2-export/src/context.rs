@@ -64,7 +64,8 @@ impl Context {
         self.start_time
     }
 
-    pub(crate) fn set_start_time(&mut self, start_time: f64) {
+    /// What `fmi2SetupExperiment` sets; also for a model driven directly from Rust.
+    pub fn set_start_time(&mut self, start_time: f64) {
         self.start_time = start_time;
     }
 

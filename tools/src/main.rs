@@ -13,10 +13,13 @@ mod mission;
 mod plot;
 mod study;
 mod supervise;
+mod typed;
 #[cfg(test)]
 mod importer_tests;
 #[cfg(test)]
 mod master_moc_tests;
+#[cfg(test)]
+mod nominal_sources;
 #[cfg(test)]
 mod test_fmus;
 

@@ -62,7 +62,7 @@ mod simulation;
 mod slave;
 
 pub use error::MasterError;
-pub use plan::{Options, Plan};
+pub use plan::{Kind, Options, Plan};
 pub use record::{CsvRecorder, Recorder};
 pub use run::{run, RunSummary};
 pub use simulation::Simulation;

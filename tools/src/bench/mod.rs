@@ -1,10 +1,11 @@
 //! `tools bench`: the co-simulation measured against its limits and its peers, side by side in
 //! one run, printed as ratios beside the targets of the performance issue.
 //!
-//! 1. The nominal mission through our master and the FMI C API against the same models linked
-//!    in and driven by the same `master::run` and plan ([`crate::direct`]): only the FMI
-//!    boundary differs. Both record every output every 0.1 s into memory (no CSV); their final
-//!    rows must agree. Also: only the acceptance columns recorded (what the studies keep), and
+//! 1. The nominal mission through our master and the FMI C API against the same models
+//!    linked in and driven by the same `master::run` and plan ([`crate::direct`]: only the
+//!    FMI boundary differs) and against the typed monolithic loop ([`crate::typed`]: no value
+//!    references, checked set/get or export layer), in time and instructions per base step
+//!    ([`baselines`]). Also: only the acceptance columns recorded (what the studies keep), and
 //!    the full CSV written.
 //! 2. / 3. The same .ssp through the fmpy master (`python/airship_cosim`) and libcosimpy, each
 //!    timed inside its own Python process around the stepping only (loading excluded, as for
@@ -33,8 +34,13 @@ use rayon::prelude::*;
 use serde_json::Value;
 
 use airship_cosim::fmi::{BaseType, Fmu, Logging};
-use airship_cosim::master::{self, Options, Recorder, Simulation};
-use crate::{direct, mission};
+use airship_cosim::master::{Options, Recorder, Simulation};
+use crate::mission;
+
+mod baselines;
+mod instructions;
+
+use baselines::Path as FlightPath;
 
 #[derive(clap::Args)]
 pub struct BenchArgs {
@@ -70,6 +76,17 @@ pub struct BenchArgs {
     /// keeping only their streamed metrics, then exit.
     #[arg(long, hide = true)]
     memory_loop: Option<usize>,
+    /// Simulated seconds each path flies under callgrind for its instructions per base step
+    /// (default the whole mission; 0: leave them out).
+    #[arg(long)]
+    instructions_stop_time: Option<f64>,
+    /// Internal (the instruction counts' probe): fly the system once along this path, print
+    /// the base steps, then exit.
+    #[arg(long, hide = true, value_enum)]
+    fly: Option<FlightPath>,
+    /// Internal: the stop time of `--fly`.
+    #[arg(long, hide = true)]
+    fly_stop_time: Option<f64>,
 }
 
 /// Keeps only the last recorded row: recording costs what it costs any in-memory consumer,
@@ -128,20 +145,6 @@ fn fastest<T>(repeats: usize, mut f: impl FnMut() -> Result<T>) -> Result<Timed<
         value = Some(v);
     }
     Ok(Timed { wall_s, cpu_s, value: value.expect("at least one run") })
-}
-
-fn fly_fmi(simulation: &Simulation, options: &Options) -> Result<LastRow> {
-    let mut last = LastRow::default();
-    simulation.run(options, &mut last)?;
-    Ok(last)
-}
-
-fn fly_direct(simulation: &Simulation, options: &Options) -> Result<LastRow> {
-    let mut last = LastRow::default();
-    let plan = simulation.plan(options)?;
-    let slaves = direct::slaves(simulation, &plan)?;
-    master::run(&plan, slaves, &mut last)?;
-    Ok(last)
 }
 
 /// One line of the summary.
@@ -300,6 +303,16 @@ fn peak_memory(program: &Path, args: &[String]) -> Result<(f64, f64)> {
     Ok((field("peak_kib=")? / 1024.0, field("wall_s=")?))
 }
 
+/// The instruction counts' probe: flies `ssp` once along `path` (to `stop_time`, default the
+/// system's) and prints the base steps it took.
+fn fly_once(ssp: &Path, path: FlightPath, stop_time: Option<f64>) -> Result<()> {
+    let simulation = Simulation::open(ssp, &[])?;
+    let options = Options { stop_time, ..Options::default() };
+    path.fly(&simulation, &options)?;
+    println!("{}", simulation.plan(&options)?.steps);
+    Ok(())
+}
+
 /// The memory probe without the study: `runs` missions on 2 threads, each judged on its
 /// streamed columns and dropped; only the pass count survives.
 fn memory_loop(ssp: &Path, runs: usize) -> Result<()> {
@@ -361,11 +374,14 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     if let Some(runs) = args.memory_loop {
         return memory_loop(&args.ssp, runs);
     }
+    if let Some(path) = args.fly {
+        return fly_once(&args.ssp, path, args.fly_stop_time);
+    }
     let repeats = args.repeats;
     let mut verdicts = Vec::new();
     println!("load average at start: {}", load_average());
 
-    // 1. FMI against the monolithic baseline.
+    // 1. FMI against the monolithic baselines.
     let start = Instant::now();
     let simulation = Simulation::open(&args.ssp, &[])?;
     let open_s = start.elapsed().as_secs_f64();
@@ -379,67 +395,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         plan.columns.len(),
         options.record_interval,
     );
-    // Interleaved, so that a change of load hits both alike.
-    let (mut fmi, mut linked): (Option<Timed<LastRow>>, Option<Timed<LastRow>>) = (None, None);
-    for _ in 0..repeats.max(1) {
-        let f = fastest(1, || fly_fmi(&simulation, &options))?;
-        let d = fastest(1, || fly_direct(&simulation, &options))?;
-        let better = |best: Option<Timed<LastRow>>, new: Timed<LastRow>| match best {
-            Some(b) if b.wall_s <= new.wall_s => Some(Timed { cpu_s: b.cpu_s.min(new.cpu_s), ..b }),
-            Some(b) => Some(Timed { cpu_s: b.cpu_s.min(new.cpu_s), ..new }),
-            None => Some(new),
-        };
-        fmi = better(fmi, f);
-        linked = better(linked, d);
-    }
-    let (fmi, linked) = (fmi.expect("one run"), linked.expect("one run"));
-    let (worst, difference) = plan
-        .column_names
-        .iter()
-        .zip(fmi.value.values.iter().zip(&linked.value.values))
-        .map(|(name, (&x, &y))| (name.as_str(), relative_difference(x, y)))
-        .fold(("-", 0.0), |a, b| if b.1 > a.1 { b } else { a });
-    if fmi.value.rows != linked.value.rows || difference > 1e-9 {
-        bail!(
-            "the FMUs and the linked models disagree: the final rows differ by {difference:e} relative \
-             (most in {worst}); rebuild the FMUs from these sources (`tools build`) and this binary"
-        );
-    }
-    let minimal = Options { outputs: Some(airship_cosim::ACCEPTANCE_COLUMNS.map(String::from).to_vec()), ..Options::default() };
-    let fmi_minimal = fastest(repeats, || fly_fmi(&simulation, &minimal))?;
-    let csv = tempfile::NamedTempFile::new()?;
-    let with_csv = fastest(repeats, || Ok(simulation.run_to_csv(&options, csv.path())?))?;
-    let realtime = mission_s / fmi.wall_s;
-    let overhead = fmi.wall_s / linked.wall_s;
-    let line = |what: &str, wall_s: f64, cpu_s: f64| {
-        println!("   {what:<38} {wall_s:7.3} s (CPU {cpu_s:.3} s) = {:6.0} x real time", mission_s / wall_s)
-    };
-    line("through FMI", fmi.wall_s, fmi.cpu_s);
-    line("linked (monolithic)", linked.wall_s, linked.cpu_s);
-    line("through FMI, acceptance columns only", fmi_minimal.wall_s, fmi_minimal.cpu_s);
-    line("through FMI, CSV of every output", with_csv.wall_s, with_csv.cpu_s);
-    println!(
-        "   FMI / monolithic = {overhead:.3} (CPU {:.3}); final rows identical to {difference:e} relative",
-        fmi.cpu_s / linked.cpu_s
-    );
-    verdicts.push(Verdict {
-        what: "mission through FMI, one core, every output recorded (no CSV)".into(),
-        measured: format!("{:.3} s = {realtime:.0} x real time", fmi.wall_s),
-        target: ">= 5000 x (<= 0.240 s)",
-        met: Some(realtime >= 5000.0),
-    });
-    verdicts.push(Verdict {
-        what: "mission through FMI, acceptance columns only".into(),
-        measured: format!("{:.3} s = {:.0} x real time", fmi_minimal.wall_s, mission_s / fmi_minimal.wall_s),
-        target: ">= 5000 x (<= 0.240 s)",
-        met: Some(mission_s / fmi_minimal.wall_s >= 5000.0),
-    });
-    verdicts.push(Verdict {
-        what: "FMI / monolithic".into(),
-        measured: format!("{overhead:.3} ({:.3} s vs {:.3} s)", fmi.wall_s, linked.wall_s),
-        target: "<= 1.15",
-        met: Some(overhead <= 1.15),
-    });
+    let fmi = baselines::compare(args, &simulation, &plan, &mut verdicts)?;
 
     // 2. and 3. the Python masters.
     let mut fmpy_per_mission = None;
@@ -448,7 +404,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     } else {
         let fmpy_stop = args.fmpy_stop_time.min(mission_s);
         let short = Options { stop_time: Some(plan.start_time + fmpy_stop), ..Options::default() };
-        let ours_short = fastest(repeats, || fly_fmi(&simulation, &short))?;
+        let ours_short = fastest(repeats, || FlightPath::Fmi.fly(&simulation, &short))?;
         let fmpy = python_json(
             &args.python,
             FMPY_SCRIPT,
@@ -528,7 +484,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
                         .into_par_iter()
                         .map(|_| {
                             let cpu = thread_cpu_s();
-                            fly_fmi(&simulation, &options).map(|_| thread_cpu_s() - cpu)
+                            FlightPath::Fmi.fly(&simulation, &options).map(|_| thread_cpu_s() - cpu)
                         })
                         .try_reduce(|| 0.0, |a, b| Ok(a + b))
                 })
