@@ -143,6 +143,10 @@ pub struct Instance<M: Model> {
     initialized: bool,
     /// Inputs were set since the outputs were last computed.
     outputs_stale: bool,
+    /// The longest step whose work passed the model's limit since the parameters last
+    /// changed (0: none): a step no longer than it needs no new check (see
+    /// [`Model::step_work`]), so a fixed-step master pays for the check once.
+    checked_step: f64,
     last_step_status: fmi2Status,
     strings: Vec<CString>,
 }
@@ -169,6 +173,7 @@ impl<M: Model> Instance<M> {
             start_time: 0.0,
             initialized: false,
             outputs_stale: false,
+            checked_step: 0.0,
             last_step_status: abi::fmi2OK,
             strings: Vec::new(),
         }
@@ -190,12 +195,20 @@ impl<M: Model> Instance<M> {
         self.last_step_status
     }
 
+    /// Checked on every call, so inlined; the refusal is built only when it happens.
+    #[inline]
     fn expect_state(&self, function: &str, allowed: &[State]) -> CallResult {
         if allowed.contains(&self.state) {
-            return Ok(());
+            Ok(())
+        } else {
+            Err(self.not_allowed(function, allowed))
         }
+    }
+
+    #[cold]
+    fn not_allowed(&self, function: &str, allowed: &[State]) -> CallError {
         let names: Vec<&str> = allowed.iter().map(|s| s.name()).collect();
-        reject(format!(
+        CallError::Rejected(format!(
             "{function} is not allowed in state {}; allowed in: {}",
             self.state.name(),
             names.join(", ")
@@ -266,14 +279,17 @@ impl<M: Model> Instance<M> {
                 self.time
             ));
         }
-        if let Some(work) = self.model.step_work(step) {
-            if !(work.amount <= work.limit) {
-                return reject(format!(
-                    "fmi2DoStep: communicationStepSize = {step:e} s needs {:.3e} {}, more than the {:.0e} one DoStep may take \
-                     (each call returns in bounded time); split it into smaller communication steps",
-                    work.amount, work.unit, work.limit
-                ));
+        if step > self.checked_step {
+            if let Some(work) = self.model.step_work(step) {
+                if !(work.amount <= work.limit) {
+                    return reject(format!(
+                        "fmi2DoStep: communicationStepSize = {step:e} s needs {:.3e} {}, more than the {:.0e} one DoStep may take \
+                         (each call returns in bounded time); split it into smaller communication steps",
+                        work.amount, work.unit, work.limit
+                    ));
+                }
             }
+            self.checked_step = step;
         }
         let result = self.model.do_step(&self.ctx, current_time, step).map_err(|e| e.0).and_then(|()| non_finite_output(&self.model));
         match result {
@@ -306,6 +322,7 @@ impl<M: Model> Instance<M> {
         self.ctx.set_start_time(0.0);
         self.initialized = false;
         self.outputs_stale = false;
+        self.checked_step = 0.0;
         self.last_step_status = abi::fmi2OK;
         Ok(())
     }
@@ -353,7 +370,7 @@ impl<M: Model> Instance<M> {
         apply: impl Fn(&mut M, u32, T) -> bool,
     ) -> CallResult {
         self.expect_state(function, SETTABLE)?;
-        let mut any_input = false;
+        let (mut any_input, mut all_inputs) = (false, true);
         for (&vr, &value) in vrs.iter().zip(values) {
             let rule = self.set_rule(base, vr);
             if rule == SetRule::Refused {
@@ -366,6 +383,7 @@ impl<M: Model> Instance<M> {
                 }
             }
             any_input |= rule == SetRule::Input;
+            all_inputs &= rule == SetRule::Input;
         }
         for (&vr, &value) in vrs.iter().zip(values) {
             apply(&mut self.model, vr, value);
@@ -374,6 +392,10 @@ impl<M: Model> Instance<M> {
             self.initialized = false;
         }
         self.outputs_stale |= any_input;
+        if !all_inputs {
+            // a parameter (or another variable) may change the work of a step
+            self.checked_step = 0.0;
+        }
         Ok(())
     }
 
@@ -496,6 +518,7 @@ impl<M: Model> Instance<M> {
         self.ctx.set_start_time(saved.start_time);
         self.initialized = saved.initialized;
         self.outputs_stale = true;
+        self.checked_step = 0.0;
         Ok(())
     }
 

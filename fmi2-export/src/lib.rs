@@ -76,7 +76,9 @@ pub trait Model:
     /// The work a DoStep of `step` seconds would take, for a model whose work grows with the
     /// step (internal steps, cell updates). The layer refuses a step over the model's limit
     /// before calling [`Model::do_step`], with a message naming the amount. `None`: the work
-    /// per DoStep does not depend on its size.
+    /// per DoStep does not depend on its size. It must depend on `step` and the parameters
+    /// alone and not decrease as `step` grows: the layer checks again only a step longer than
+    /// the longest one accepted since a parameter was last set.
     fn step_work(&self, _step: f64) -> Option<StepWork> {
         None
     }

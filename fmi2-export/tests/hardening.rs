@@ -140,6 +140,9 @@ fn a_step_over_the_work_bound_is_refused_and_changes_nothing() {
         assert_eq!(get(c, "y"), 1.0);
         assert_eq!(fmi::fmi2DoStep(c, 0.0, limit_s, 1), fmi2OK);
         assert!((get(c, "y") - (-0.5 * limit_s).exp()).abs() < 1e-12);
+        // the accepted step is remembered, a longer one is checked again
+        assert_eq!(fmi::fmi2DoStep(c, limit_s, limit_s, 1), fmi2OK);
+        assert_eq!(fmi::fmi2DoStep(c, 2.0 * limit_s, limit_s * 1.01, 1), fmi2Error);
         fmi::fmi2FreeInstance(c);
     }
 }

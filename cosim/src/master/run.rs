@@ -106,15 +106,37 @@ impl Cadences {
     }
 }
 
-/// A copy from an output slot of one component to an input slot of another.
+/// A copy of `len` consecutive output slots of one component to as many consecutive input
+/// slots of another: the plan's transfers in a row whose slots follow on from each other on
+/// both sides (most of them: slots are numbered in connection order) move as one slice.
 #[derive(Debug, Clone, Copy)]
 struct Route {
-    /// Index into the plan's transfers.
+    /// Index into the plan's transfers of the first; the others follow it.
     transfer: usize,
     from: usize,
     from_slot: usize,
     to: usize,
     to_slot: usize,
+    len: usize,
+}
+
+impl Route {
+    /// Takes `next` in as its last slot if it continues this run.
+    fn extend(&mut self, next: &Route) -> bool {
+        let continues = next.transfer == self.transfer + self.len
+            && (next.from, next.to) == (self.from, self.to)
+            && next.from_slot == self.from_slot + self.len
+            && next.to_slot == self.to_slot + self.len;
+        self.len += usize::from(continues);
+        continues
+    }
+}
+
+/// Appends `route` to `routes`, into the last run if it continues it.
+fn push_route(routes: &mut Vec<Route>, route: Route) {
+    if !routes.last_mut().is_some_and(|last| last.extend(&route)) {
+        routes.push(route);
+    }
 }
 
 /// The transfers of one period, by kind, with the components they write to: the step loop
@@ -151,11 +173,12 @@ impl Routes {
                 from_slot: transfer.from_slot,
                 to: transfer.to,
                 to_slot: transfer.to_slot,
+                len: 1,
             };
             match transfer.kind {
-                Kind::Real => group.real.push(route),
-                Kind::Integer => group.integer.push(route),
-                Kind::Boolean => group.boolean.push(route),
+                Kind::Real => push_route(&mut group.real, route),
+                Kind::Integer => push_route(&mut group.integer, route),
+                Kind::Boolean => push_route(&mut group.boolean, route),
             }
             if !group.targets.contains(&transfer.to) {
                 group.targets.push(transfer.to);
@@ -165,34 +188,50 @@ impl Routes {
     }
 }
 
+/// The outputs of component `from` and the inputs of component `to` (which may be the same).
+fn ends<'a, S>(states: &'a mut [State<S>], from: usize, to: usize) -> (&'a mut Values, &'a mut Values) {
+    if from == to {
+        let state = &mut states[from];
+        return (&mut state.outputs, &mut state.inputs);
+    }
+    let (low, high) = states.split_at_mut(from.max(to));
+    let (first, second) = (&mut low[from.min(to)], &mut high[0]);
+    if from < to {
+        (&mut first.outputs, &mut second.inputs)
+    } else {
+        (&mut second.outputs, &mut first.inputs)
+    }
+}
+
 /// Copies along `routes` the values `slots` picks from the outputs to the inputs; stops at
-/// the first value that is not `valid`, returning its route.
+/// the first value that is not `valid`, returning its route and its place in the run.
 fn copy_along<S, T: Copy>(
     routes: &[Route],
     states: &mut [State<S>],
     slots: fn(&mut Values) -> &mut Vec<T>,
     valid: fn(T) -> bool,
-) -> Option<Route> {
+) -> Option<(Route, usize)> {
     for route in routes {
-        let value = slots(&mut states[route.from].outputs)[route.from_slot];
-        if !valid(value) {
-            return Some(*route);
+        let (outputs, inputs) = ends(states, route.from, route.to);
+        let values = &slots(outputs)[route.from_slot..route.from_slot + route.len];
+        if let Some(offset) = values.iter().position(|&v| !valid(v)) {
+            return Some((*route, offset));
         }
-        slots(&mut states[route.to].inputs)[route.to_slot] = value;
+        slots(inputs)[route.to_slot..route.to_slot + route.len].copy_from_slice(values);
     }
     None
 }
 
-/// The error of a Real transfer whose output is not finite: it names the component that
-/// produced the value.
-fn non_finite<S>(plan: &Plan, states: &[State<S>], route: Route, time: f64) -> MasterError {
-    let (output, input) = &plan.transfer_ends[route.transfer];
+/// The error of a Real transfer whose output is not finite (at `offset` in the run of
+/// `route`): it names the component that produced the value.
+fn non_finite<S>(plan: &Plan, states: &[State<S>], (route, offset): (Route, usize), time: f64) -> MasterError {
+    let (output, input) = &plan.transfer_ends[route.transfer + offset];
     MasterError::Component {
         component: plan.components[route.from].name.clone(),
         time,
         cause: Box::new(NonFiniteOutput {
             output: output.clone(),
-            value: states[route.from].outputs.real[route.from_slot],
+            value: states[route.from].outputs.real[route.from_slot + offset],
             input: input.clone(),
         }),
     }
@@ -416,8 +455,8 @@ fn exchange<S: CosimSlave>(
         if !cadences.due[group.cadence] {
             continue;
         }
-        if let Some(route) = copy_along(&group.real, states, |v| &mut v.real, f64::is_finite) {
-            return Err(non_finite(plan, states, route, time));
+        if let Some(failed) = copy_along(&group.real, states, |v| &mut v.real, f64::is_finite) {
+            return Err(non_finite(plan, states, failed, time));
         }
         copy_along(&group.integer, states, |v| &mut v.integer, |_| true);
         copy_along(&group.boolean, states, |v| &mut v.boolean, |_| true);
@@ -437,5 +476,25 @@ fn record<S>(plan: &Plan, states: &[State<S>], row: &mut [f64]) {
             Kind::Integer => f64::from(outputs.integer[column.slot]),
             Kind::Boolean => f64::from(u8::from(outputs.boolean[column.slot])),
         };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{push_route, Route};
+
+    fn route(transfer: usize, from_slot: usize, to: usize, to_slot: usize) -> Route {
+        Route { transfer, from: 0, from_slot, to, to_slot, len: 1 }
+    }
+
+    #[test]
+    fn transfers_whose_slots_follow_on_move_as_one_run() {
+        let mut routes = Vec::new();
+        for r in [route(0, 0, 1, 0), route(1, 1, 1, 1), route(2, 2, 1, 2), route(3, 3, 2, 0), route(4, 1, 2, 1), route(6, 2, 2, 2)] {
+            push_route(&mut routes, r);
+        }
+        // a run ends at another consumer, a slot out of turn, and a transfer of another group between
+        let runs: Vec<(usize, usize, usize)> = routes.iter().map(|r| (r.transfer, r.from_slot, r.len)).collect();
+        assert_eq!(runs, [(0, 0, 3), (3, 3, 1), (4, 1, 1), (6, 2, 1)]);
     }
 }

@@ -383,38 +383,47 @@ fn expand(input: DeriveInput) -> syn::Result<Tokens> {
                 static VARIABLES: [::fmi2_export::VariableInfo; #count] = [#(#infos),*];
                 &VARIABLES
             }
+            #[inline]
             #[allow(unreachable_patterns)]
             fn get_real(&self, vr: u32) -> ::core::option::Option<f64> {
                 match vr { #(#get_real)* _ => ::core::option::Option::None }
             }
+            #[inline]
             #[allow(unreachable_patterns, unused_variables)]
             fn set_real(&mut self, vr: u32, value: f64) -> bool {
                 match vr { #(#set_real)* _ => false }
             }
+            #[inline]
             #[allow(unreachable_patterns)]
             fn get_integer(&self, vr: u32) -> ::core::option::Option<i32> {
                 match vr { #(#get_int)* _ => ::core::option::Option::None }
             }
+            #[inline]
             #[allow(unreachable_patterns, unused_variables)]
             fn set_integer(&mut self, vr: u32, value: i32) -> bool {
                 match vr { #(#set_int)* _ => false }
             }
+            #[inline]
             #[allow(unreachable_patterns)]
             fn get_boolean(&self, vr: u32) -> ::core::option::Option<bool> {
                 match vr { #(#get_bool)* _ => ::core::option::Option::None }
             }
+            #[inline]
             #[allow(unreachable_patterns, unused_variables)]
             fn set_boolean(&mut self, vr: u32, value: bool) -> bool {
                 match vr { #(#set_bool)* _ => false }
             }
+            #[inline]
             #[allow(unreachable_patterns)]
             fn get_string(&self, vr: u32) -> ::core::option::Option<&str> {
                 match vr { #(#get_str)* _ => ::core::option::Option::None }
             }
+            #[inline]
             #[allow(unreachable_patterns, unused_variables)]
             fn set_string(&mut self, vr: u32, value: &str) -> bool {
                 match vr { #(#set_str)* _ => false }
             }
+            #[inline]
             fn non_finite_output(&self) -> ::core::option::Option<u32> {
                 #(#finite_checks)*
                 ::core::option::Option::None
