@@ -1,8 +1,9 @@
 //! The nominal 1201 s mission flown closed-loop with the four model structs in-process,
 //! wired by ../ssp/SystemStructure.ssd and its .ssv parameter sets, coupled as the product's
 //! master couples them: base step 0.01 s (airship, sbs, sensors), controller every second base step
-//! with step 0.02 s, Jacobi (at each base instant every FMU due there gets its inputs from
-//! the outputs all FMUs had at that instant, before anyone steps), sample-and-hold. Asserts
+//! with step 0.02 s, Jacobi (at each base instant every connection whose ends are both at a
+//! step boundary carries the output its source had at that instant, before anyone steps),
+//! sample-and-hold. Asserts
 //! the acceptance criteria of SPEC 10 (paper Table 5) and the final ballast for both
 //! controller variants. Both missions fly in parallel, in about 1 s (release) or 2 s (the
 //! workspace's debug profile, which optimises at level 1).
@@ -294,8 +295,10 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
             .iter()
             .map(|c| slaves[c.from].get(c.output))
             .collect();
+        // a connection transfers when both its ends are at a step boundary (the master's rule,
+        // libcosim's): between the controller's samples the plant holds its last commands
         for (c, value) in connections.iter().zip(values) {
-            if due[c.to] {
+            if due[c.to] && due[c.from] {
                 slaves[c.to].set(c.input, value);
             }
         }
@@ -316,8 +319,8 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
 /// The ballast plan is made on entering BALANCE, finds the nominal transfer feasible, and the
 /// mission ends within 5 kg of the water it planned for 167 m (the plan is static: the climb's
 /// glide still holds the ship about 1 kg up at 1201 s, and the air data it planned with are
-/// the hover's readings, their biases a few tenths of a kilogram each). Returns the plan's
-/// end water and the final ballast.
+/// the hover's readings: on measurements their biases put the plan 2.4 kg low on seed 1).
+/// Returns the plan's end water and the final ballast.
 fn assert_plan_held(variant: &str, log: &[Row]) -> (f64, f64) {
     for r in log {
         let expected = if r.phase >= 2 { 1 } else { 0 };
