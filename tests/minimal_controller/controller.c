@@ -13,7 +13,8 @@
  *   valve_front_cmd = valve_rear_cmd = 0, fill_split = 0.5
  *   cargo_release             latched once abs(baro_altitude - 3 m) <= 0.5 m and abs(gnss_climb_rate) <= 0.05 m/s
  *   mission_phase             1 until the release, then 2; phase_time = time since that change
- * The allocation diagnostics are 0 / false (no allocation), the estimates 0 (no estimation). A step whose inputs are not all
+ * The allocation diagnostics are 0 / false (no allocation), the estimates 0 (no estimation), the
+ * ballast plan not made (status 0, water 0). A step whose inputs are not all
  * finite outputs the safe command (pump stopped, valves shut, split 0.5), sets input_fault and
  * keeps the phase. Before the first step the outputs are the at-rest command (their start
  * values in modelDescription.xml).
@@ -89,6 +90,9 @@ enum {
     VR_CARGO_RELEASE, VR_ALLOCATION_SATURATED, VR_VALVE_CAPACITY_SATURATED, VR_INPUT_FAULT,
     N_VARIABLES
 };
+/* The ballast plan of the interface: this controller makes none; its status stays 0 (not
+ * made yet) and the planned water 0. */
+enum { VR_BALLAST_PLAN_STATUS = N_VARIABLES, VR_PLANNED_HOVER_WATER, VR_PLANNED_END_WATER };
 #define FIRST_BOOLEAN VR_CARGO_RELEASE
 #define N_BOOLEANS (N_VARIABLES - FIRST_BOOLEAN)
 
@@ -272,6 +276,10 @@ static int bad_reference(const Instance *c, const char *function, fmi2ValueRefer
 EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
     Instance *instance = c;
     for (size_t i = 0; i < nvr; ++i) {
+        if (vr[i] == VR_PLANNED_HOVER_WATER || vr[i] == VR_PLANNED_END_WATER) {
+            value[i] = 0.0;
+            continue;
+        }
         if (bad_reference(instance, "fmi2GetReal", vr[i], 0, N_REALS)) return fmi2Error;
         value[i] = instance->real[vr[i]];
     }
@@ -281,6 +289,10 @@ EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], si
 EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
     Instance *instance = c;
     for (size_t i = 0; i < nvr; ++i) {
+        if (vr[i] == VR_BALLAST_PLAN_STATUS) {
+            value[i] = 0;
+            continue;
+        }
         if (bad_reference(instance, "fmi2GetInteger", vr[i], VR_MISSION_PHASE, VR_MISSION_PHASE + 1)) return fmi2Error;
         value[i] = instance->phase;
     }

@@ -79,6 +79,9 @@
     <!-- 49 --><ScalarVariable name="allocation_saturated" valueReference="48" description="no allocation: false" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
     <!-- 50 --><ScalarVariable name="valve_capacity_saturated" valueReference="49" description="no allocation: false" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
     <!-- 51 --><ScalarVariable name="input_fault" valueReference="50" description="the last step's inputs were not all finite; the safe command is out" causality="output" variability="discrete" initial="exact"><Boolean start="false"/></ScalarVariable>
+    <!-- 52 --><ScalarVariable name="ballast_plan_status" valueReference="51" description="no ballast plan: 0 (not made)" causality="output" variability="discrete" initial="exact"><Integer start="0"/></ScalarVariable>
+    <!-- 53 --><ScalarVariable name="planned_hover_water" valueReference="52" description="no ballast plan: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg" start="0.0"/></ScalarVariable>
+    <!-- 54 --><ScalarVariable name="planned_end_water" valueReference="53" description="no ballast plan: 0" causality="output" variability="discrete" initial="exact"><Real unit="kg" start="0.0"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -110,6 +113,9 @@
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

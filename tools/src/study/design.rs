@@ -36,7 +36,7 @@ use anyhow::Result;
 use super::cases::{self, Case, Controller, Outcome};
 use super::report::{self, Claim, Summary, Verdict};
 use super::Context;
-use airship_cosim::metrics::MAX_ALTITUDE_ERROR_M;
+use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
 use airship_cosim::stats::Welford;
 use crate::plot::{Chart, Shape, Sheet, Stroke, CYCLE, GREEN, GREY, ORANGE, RED};
 use fmu_airship::atmosphere::isa;
@@ -312,7 +312,7 @@ pub fn run(ctx: &Context) -> Result<Summary> {
     let figures = vec![ctx.figure(
         &figure_17(&points, &boundaries, rho_w * tau_resp_s),
         "fig17_design",
-        format!("Figure 17, quantitative: (a) pass/fail of the feasible designs over Pi_HPC and the capacity ratio rho_w V_tanks / M_cargo, the infeasible ones (not flown) marked by why, with the Pi_HPC = 1 line and, per cargo, the capacity boundary (the tanks hold the hover's water above it) and the trim boundary (the middle-first routing leaves the side tanks enough below it); (b) the flow-cargo map at capacity scale 1 with Pi_HPC contours (tau_resp = {tau_resp_s:.1} s); (c) peak transient line load (sbs line force) against Q_max per cargo, (d) the suction-line load estimate against Q_max, both at each cargo's smallest feasible capacity scale of at least 1; (e) final-altitude error of the flown designs against Pi_HPC with the 5 m limit."),
+        format!("Figure 17, quantitative: (a) pass/fail of the feasible designs over Pi_HPC and the capacity ratio rho_w V_tanks / M_cargo, the infeasible ones (not flown) marked by why, with the Pi_HPC = 1 line and, per cargo, the capacity boundary (the tanks hold the hover's water above it) and the trim boundary (the middle-first routing leaves the side tanks enough below it); (b) the flow-cargo map at capacity scale 1 with Pi_HPC contours (tau_resp = {tau_resp_s:.1} s); (c) peak transient line load (sbs line force) against Q_max per cargo, (d) the suction-line load estimate against Q_max, both at each cargo's smallest feasible capacity scale of at least 1; (e) final-altitude error of the flown designs against Pi_HPC with the 5 m limit; (f) the steady-climb pitch RMS of those that reach 167 m, the margin that binds above Pi_HPC = 1, with the 1 deg limit."),
     )?];
 
     // the feasible designs are the flown ones
@@ -649,6 +649,15 @@ fn figure_17(points: &[Point], boundaries: &[Boundary], rho_tau: f64) -> Sheet {
         .reference("Pi_HPC = 1", 1.0, false, GREY, Stroke::Dotted)
         .log_x()
         .log_y();
+    // the binding margin of the designs that climb: the steady-climb pitch RMS
+    let at_rms = |p: &Point| (p.pi_hpc, p.pitch_rms_deg);
+    let climbing = |p: &Point| p.flown() && p.altitude_error_m <= MAX_ALTITUDE_ERROR_M;
+    let pitch = Chart::new("(f) steady-climb pitch RMS (flown designs that reach 167 m)", "Pi_HPC [-]", "pitch RMS, climb+300 [deg]")
+        .markers("pass", pick(&|p| climbing(p) && p.passed(), &at_rms), GREEN, Shape::Circle)
+        .markers("fail", pick(&|p| climbing(p) && !p.passed(), &at_rms), RED, Shape::Cross)
+        .target("1 deg limit", MAX_PITCH_RMS_DEG, RED)
+        .reference("Pi_HPC = 1", 1.0, false, GREY, Stroke::Dotted)
+        .log_x();
     Sheet::new(
         vec![
             capacity,
@@ -656,6 +665,7 @@ fn figure_17(points: &[Point], boundaries: &[Boundary], rho_tau: f64) -> Sheet {
             by_flow("(c) model line load against maximum flow", "peak |line force z| [kN]", |p| p.peak_line_force_n),
             by_flow("(d) suction-line load estimate against maximum flow", "rho L_eff max|dQ_pump/dt| [kN]", |p| p.suction_load_estimate_n),
             error,
+            pitch,
         ],
         2,
     )
