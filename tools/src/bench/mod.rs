@@ -67,7 +67,9 @@ pub struct BenchArgs {
     #[arg(long, default_value_t = 2000)]
     study_runs: usize,
     /// Dispersion cases per LocalCluster size in the Dask measurement (0: leave it out).
-    #[arg(long, default_value_t = 32)]
+    /// (200: at 32 the LocalCluster's start and first chunks dominate, 2 workers gave 1.43 x
+    /// of 1; at 200 they gave 2.03 x.)
+    #[arg(long, default_value_t = 200)]
     dask_cases: usize,
     /// Leave out the Python peers (fmpy, libcosimpy, the native engine, Dask).
     #[arg(long)]
