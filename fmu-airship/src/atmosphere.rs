@@ -41,8 +41,8 @@ impl Air {
     }
 }
 
-/// g / (R L): the exponent of the troposphere's pressure law.
-const PRESSURE_EXPONENT: f64 = GRAVITY_M_S2 / (R_AIR_J_KG_K * LAPSE_RATE_K_M);
+/// g / (R L): the exponent of the troposphere's pressure law, p2 / p1 = (T2 / T1)^n.
+pub const PRESSURE_EXPONENT: f64 = GRAVITY_M_S2 / (R_AIR_J_KG_K * LAPSE_RATE_K_M);
 
 /// ISA troposphere: T = 288.15 - 0.0065 h, p = 101325 (T/288.15)^(g/(R 0.0065)), rho = p/(R T).
 pub fn isa(altitude_m: f64) -> Air {

@@ -13,8 +13,7 @@
 use crate::design::DesignData;
 use crate::estimation::mass::{air_masses_kg, AirData};
 use crate::physics::RHO_WATER;
-use fmu_airship::atmosphere::{LAPSE_RATE_K_M, R_AIR_J_KG_K};
-use fmu_airship::GRAVITY_M_S2;
+use fmu_airship::atmosphere::{isa, LAPSE_RATE_K_M, PRESSURE_EXPONENT};
 
 /// The tanks [front, middle, rear]: reference points [x, z] in body axes (m) and capacities.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -63,11 +62,21 @@ pub fn neutral_water_kg(design: &DesignData, air: &AirData) -> f64 {
 /// pressure), the lifting gas following the outside air's temperature change.
 pub fn air_after_climb(air: &AirData, climb_m: f64) -> AirData {
     let temperature_k = air.outside_air_temperature_k - LAPSE_RATE_K_M * climb_m;
-    let exponent = GRAVITY_M_S2 / (R_AIR_J_KG_K * LAPSE_RATE_K_M);
     AirData {
-        static_pressure_pa: air.static_pressure_pa * (temperature_k / air.outside_air_temperature_k).powf(exponent),
+        static_pressure_pa: air.static_pressure_pa * (temperature_k / air.outside_air_temperature_k).powf(PRESSURE_EXPONENT),
         outside_air_temperature_k: temperature_k,
         lifting_gas_temperature_k: air.lifting_gas_temperature_k - LAPSE_RATE_K_M * climb_m,
+    }
+}
+
+/// The air data of the ISA day at `altitude_m`, the lifting gas at the air's temperature:
+/// what a plan made before flight assumes.
+pub fn isa_air_data(altitude_m: f64) -> AirData {
+    let air = isa(altitude_m);
+    AirData {
+        static_pressure_pa: air.pressure_pa,
+        outside_air_temperature_k: air.temperature_k,
+        lifting_gas_temperature_k: air.temperature_k,
     }
 }
 
@@ -121,9 +130,14 @@ impl BallastPlan {
         self.hover_kg.iter().sum()
     }
 
+    /// The water the ship holds at the end of the climb (kg).
+    pub fn end_water_kg(&self) -> f64 {
+        self.end_kg.iter().sum()
+    }
+
     /// What the climb drains (kg): the buoyancy lost between the hover and the target.
     pub fn climb_drain_kg(&self) -> f64 {
-        self.hover_water_kg() - self.end_kg.iter().sum::<f64>()
+        self.hover_water_kg() - self.end_water_kg()
     }
 }
 
@@ -131,29 +145,19 @@ impl BallastPlan {
 mod tests {
     use super::*;
     use crate::design::tests::nominal;
-    use fmu_airship::atmosphere::isa;
 
     const TANKS: TankLayout = TankLayout {
         positions_m: [[10.0, 0.2], [0.0, 0.4], [-10.0, 0.2]],
         capacities_m3: [0.3, 0.6, 0.3],
     };
 
-    fn air_at(altitude_m: f64) -> AirData {
-        let air = isa(altitude_m);
-        AirData {
-            static_pressure_pa: air.pressure_pa,
-            outside_air_temperature_k: air.temperature_k,
-            lifting_gas_temperature_k: air.temperature_k,
-        }
-    }
-
     fn plan(design: &DesignData, tanks: &TankLayout) -> BallastPlan {
-        BallastPlan::new(design, tanks, &air_at(3.0), 164.0, 12f64.to_radians())
+        BallastPlan::new(design, tanks, &isa_air_data(3.0), 164.0, 12f64.to_radians())
     }
 
     #[test]
     fn the_climb_follows_the_isa_troposphere() {
-        let (after, isa_167) = (air_after_climb(&air_at(3.0), 164.0), isa(167.0));
+        let (after, isa_167) = (air_after_climb(&isa_air_data(3.0), 164.0), isa(167.0));
         assert!((after.static_pressure_pa - isa_167.pressure_pa).abs() < 1e-6);
         assert!((after.outside_air_temperature_k - isa_167.temperature_k).abs() < 1e-9);
     }
@@ -168,7 +172,7 @@ mod tests {
         // the nominal mission ends with 965.99 kg at 167 m (its glide's lift holds it about
         // 1 kg up), front 171 kg and rear 184 kg (the glide's moment tilts it too): the
         // static plan is within a few kilograms of both
-        let end_kg: f64 = p.end_kg.iter().sum();
+        let end_kg = p.end_water_kg();
         assert!((end_kg - 966.0).abs() < 5.0, "{end_kg}");
         assert!((p.end_kg[0] - 171.0).abs() < 5.0 && (p.end_kg[2] - 184.0).abs() < 5.0, "{:?}", p.end_kg);
         // the climb drains the buoyancy lost over 164 m, more from the front (nose up)
@@ -180,8 +184,8 @@ mod tests {
     fn the_end_state_is_neutral_and_at_the_trim() {
         let design = nominal();
         let p = plan(&design, &TANKS);
-        let end_air = air_after_climb(&air_at(3.0), 164.0);
-        assert!((p.end_kg.iter().sum::<f64>() - neutral_water_kg(&design, &end_air)).abs() < 1e-9);
+        let end_air = air_after_climb(&isa_air_data(3.0), 164.0);
+        assert!((p.end_water_kg() - neutral_water_kg(&design, &end_air)).abs() < 1e-9);
         // x_G = -z_G tan(12 deg) of structure and water
         let moment = |k: usize| p.end_kg[k] * TANKS.positions_m[k][0];
         let z_moment = |k: usize| p.end_kg[k] * TANKS.positions_m[k][1];

@@ -300,7 +300,7 @@ impl $name {
             Feasibility::TrimUnreachable { .. } => 3,
         };
         self.planned_hover_water = plan.hover_water_kg();
-        self.planned_end_water = plan.hover_water_kg() - plan.climb_drain_kg();
+        self.planned_end_water = plan.end_water_kg();
         let message = format!(
             "ballast plan for {cargo_kg:.1} kg of cargo: {:.1} kg of water at the hover [{:.1}, {:.1}, {:.1}], \
              {:.1} kg at {} m [{:.1}, {:.1}, {:.1}]: {:?}",

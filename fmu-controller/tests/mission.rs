@@ -153,12 +153,6 @@ fn ssp_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../ssp")
 }
 
-/// Flies the mission with `controller` on the sensors of the .ssv (measurements), returns
-/// the log.
-fn fly(controller: Box<dyn Slave>) -> Vec<Row> {
-    fly_with(controller, &[])
-}
-
 /// The sensors of the ideal-information configuration (ssp/ideal/sensors.ssv).
 const IDEAL_SENSORS: [(&str, Value); 1] = [("ideal", Value::Boolean(true))];
 
@@ -418,28 +412,37 @@ fn assert_accepted(variant: &str, log: &[Row]) -> String {
     )
 }
 
-#[test]
-fn nominal_mission_with_ideal_information_passes_with_both_controllers() {
-    let (vpa, frozen) = std::thread::scope(|s| {
-        let vpa = s.spawn(|| fly_with(Box::new(ControllerVpa::default()), &IDEAL_SENSORS));
-        let frozen = s.spawn(|| fly_with(Box::new(ControllerFrozen::default()), &IDEAL_SENSORS));
+/// Both controllers flown in parallel with the sensors' parameters replaced by `sensors`.
+fn fly_both(sensors: &[(&str, Value)]) -> (Vec<Row>, Vec<Row>) {
+    std::thread::scope(|s| {
+        let vpa = s.spawn(|| fly_with(Box::new(ControllerVpa::default()), sensors));
+        let frozen = s.spawn(|| fly_with(Box::new(ControllerFrozen::default()), sensors));
         (vpa.join().unwrap(), frozen.join().unwrap())
-    });
-    // the controllers' default weigh-off is the nominal start's static heaviness
-    let weigh_off_kg = ControllerVpa::default().weigh_off_heaviness;
-    assert!((vpa[0].truths[0] - weigh_off_kg).abs() < 1e-9, "{} vs {weigh_off_kg}", vpa[0].truths[0]);
-    println!("{}", assert_accepted("controller_vpa", &vpa));
-    println!("{}", assert_accepted("controller_frozen", &frozen));
-    for (variant, log) in [("controller_vpa", &vpa), ("controller_frozen", &frozen)] {
-        assert_actuators_calm(variant, log);
-        println!("{variant}: planned and final water {:?} kg", assert_plan_held(variant, log));
-        for (((estimate, _, unit), (max, rms)), (max_ok, rms_ok)) in
-            ESTIMATES.iter().zip(estimate_errors(log)).zip(IDEAL_ESTIMATE_TOLERANCES)
-        {
+    })
+}
+
+/// Asserts on each controller's log, labelled `controller_<variant><configuration>`: Table 5,
+/// the actuator duty, the ballast plan, and the estimates within `tolerances` (max, RMS).
+fn assert_both_fly(configuration: &str, vpa: &[Row], frozen: &[Row], tolerances: [(f64, f64); 6]) {
+    for (variant, log) in [("controller_vpa", vpa), ("controller_frozen", frozen)] {
+        let variant = format!("{variant}{configuration}");
+        println!("{}", assert_accepted(&variant, log));
+        assert_actuators_calm(&variant, log);
+        println!("{variant}: planned and final water {:?} kg", assert_plan_held(&variant, log));
+        for (((estimate, _, unit), (max, rms)), (max_ok, rms_ok)) in ESTIMATES.iter().zip(estimate_errors(log)).zip(tolerances) {
             println!("{variant}: {estimate}: max error {max:.3e} {unit}, RMS {rms:.3e} {unit}");
             assert!(max <= max_ok && rms <= rms_ok, "{variant}: {estimate} max {max}, RMS {rms}");
         }
     }
+}
+
+#[test]
+fn nominal_mission_with_ideal_information_passes_with_both_controllers() {
+    let (vpa, frozen) = fly_both(&IDEAL_SENSORS);
+    // the controllers' default weigh-off is the nominal start's static heaviness
+    let weigh_off_kg = ControllerVpa::default().weigh_off_heaviness;
+    assert!((vpa[0].truths[0] - weigh_off_kg).abs() < 1e-9, "{} vs {weigh_off_kg}", vpa[0].truths[0]);
+    assert_both_fly("", &vpa, &frozen, IDEAL_ESTIMATE_TOLERANCES);
     // the ablation changes only the inverse dynamics' inertia: the missions agree closely
     let (a, b) = (vpa.last().unwrap(), frozen.last().unwrap());
     assert!(
@@ -610,21 +613,7 @@ const MEASURED_ESTIMATE_TOLERANCES: [(f64, f64); 6] =
 
 #[test]
 fn mission_on_measurements_passes_with_both_controllers() {
-    let (vpa, frozen) = std::thread::scope(|s| {
-        let vpa = s.spawn(|| fly(Box::new(ControllerVpa::default())));
-        let frozen = s.spawn(|| fly(Box::new(ControllerFrozen::default())));
-        (vpa.join().unwrap(), frozen.join().unwrap())
-    });
-    println!("{}", assert_accepted("controller_vpa (measured)", &vpa));
-    println!("{}", assert_accepted("controller_frozen (measured)", &frozen));
-    for (variant, log) in [("controller_vpa", &vpa), ("controller_frozen", &frozen)] {
-        assert_actuators_calm(variant, log);
-        println!("{variant} (measured): planned and final water {:?} kg", assert_plan_held(variant, log));
-        for (((estimate, _, unit), (max, rms)), (max_ok, rms_ok)) in
-            ESTIMATES.iter().zip(estimate_errors(log)).zip(MEASURED_ESTIMATE_TOLERANCES)
-        {
-            println!("{variant} (measured): {estimate}: max error {max:.3e} {unit}, RMS {rms:.3e} {unit}");
-            assert!(max <= max_ok && rms <= rms_ok, "{variant}: {estimate} max {max}, RMS {rms}");
-        }
-    }
+    // the sensors of the .ssv: measurements
+    let (vpa, frozen) = fly_both(&[]);
+    assert_both_fly(" (measured)", &vpa, &frozen, MEASURED_ESTIMATE_TOLERANCES);
 }

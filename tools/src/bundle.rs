@@ -104,6 +104,11 @@ impl Sensors {
         }
     }
 
+    /// `name` (a system's stem or a controller's) in this configuration.
+    pub fn named(self, name: &str) -> String {
+        format!("{name}{}", self.suffix())
+    }
+
     pub fn label(self) -> &'static str {
         match self {
             Sensors::Measured => "measured",
@@ -167,7 +172,7 @@ pub fn package_systems(out: &Path, fmu_dir: &Path) -> Result<Vec<PathBuf>> {
     for (stem, controller) in SYSTEMS {
         let controller = fmu_dir.join(format!("{controller}.fmu"));
         for sensors in Sensors::ALL {
-            let stem = format!("{stem}{}", sensors.suffix());
+            let stem = sensors.named(stem);
             let path = out.join(format!("{stem}.ssp"));
             package_system(&path, SsdVariant::AsWritten, sensors, fmu_dir, &controller)?;
             let omsimulator = out.join(format!("{stem}{OMSIMULATOR_SUFFIX}.ssp"));

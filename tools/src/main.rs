@@ -167,8 +167,8 @@ fn mission(ssp_dir: &Path, out: &Path, args: &RunArgs) -> Result<bool> {
     for (stem, controller) in bundle::SYSTEMS {
         for sensors in bundle::Sensors::ALL {
             // the case: `controller_vpa` on measurements, `controller_vpa_ideal` with ideal information
-            let case = format!("{controller}{}", sensors.suffix());
-            let simulation = Simulation::open(&ssp_dir.join(format!("{stem}{}.ssp", sensors.suffix())), &[])?;
+            let case = sensors.named(controller);
+            let simulation = Simulation::open(&ssp_dir.join(format!("{}.ssp", sensors.named(stem))), &[])?;
             let fly = |options: &Options, csv: PathBuf| -> Result<airship_cosim::Flight> {
                 let flight = mission::fly(&simulation, options, &mission::FIGURE_COLUMNS, Some(&csv))?;
                 if let Some(failure) = &flight.failure {
@@ -179,33 +179,38 @@ fn mission(ssp_dir: &Path, out: &Path, args: &RunArgs) -> Result<bool> {
             let flight = fly(&options, out.join(format!("{case}.csv")))?;
             let equilibrium = fly(&equilibrium_options, out.join(format!("{case}_equilibrium.csv")))?.equilibrium();
             let label = format!("{controller} ({})", sensors.label());
-            flights.push((case, label, controller, sensors, flight, equilibrium));
+            // the paper's row after each controller's last configuration
+            let paper = (sensors == bundle::Sensors::ALL[bundle::Sensors::ALL.len() - 1])
+                .then_some(if controller == "controller_vpa" { &mission::PAPER_VPA } else { &mission::PAPER_FROZEN });
+            flights.push(MissionFlight { case, label, paper, flight, equilibrium });
         }
     }
-    let rows: Vec<_> = flights
-        .iter()
-        .map(|(_, label, controller, sensors, f, _)| {
-            // the paper's row after each controller's last configuration
-            let last = *sensors == bundle::Sensors::ALL[bundle::Sensors::ALL.len() - 1];
-            let paper = if *controller == "controller_vpa" { &mission::PAPER_VPA } else { &mission::PAPER_FROZEN };
-            (label.as_str(), &f.acceptance, last.then_some(paper))
-        })
-        .collect();
+    let rows: Vec<_> = flights.iter().map(|f| (f.label.as_str(), &f.flight.acceptance, f.paper)).collect();
     print!("{}", mission::acceptance_table(&rows));
-    let equilibria: Vec<_> = flights.iter().map(|(_, label, _, _, _, e)| (label.as_str(), e)).collect();
+    let equilibria: Vec<_> = flights.iter().map(|f| (f.label.as_str(), &f.equilibrium)).collect();
     print!("{}", mission::equilibrium_table(&equilibria));
     let json: serde_json::Map<String, serde_json::Value> = flights
         .iter()
-        .map(|(case, _, _, _, f, e)| (case.clone(), serde_json::json!({ "mission": &f.acceptance, "equilibrium": e })))
+        .map(|f| (f.case.clone(), serde_json::json!({ "mission": &f.flight.acceptance, "equilibrium": &f.equilibrium })))
         .collect();
     let json_path = out.join("acceptance.json");
     std::fs::write(&json_path, serde_json::to_string_pretty(&json)? + "\n")?;
-    let labelled: Vec<(&str, &airship_cosim::Flight)> = flights.iter().map(|(_, label, _, _, f, _)| (label.as_str(), f)).collect();
+    let labelled: Vec<(&str, &airship_cosim::Flight)> = flights.iter().map(|f| (f.label.as_str(), &f.flight)).collect();
     for path in mission::write_mission_figure(&labelled, out)? {
         println!("wrote {}", path.display());
     }
     println!("wrote {}", json_path.display());
-    Ok(flights.iter().all(|(_, _, _, _, f, _)| f.acceptance.pass))
+    Ok(flights.iter().all(|f| f.flight.acceptance.pass))
+}
+
+/// One flight of `tools mission`: its file and JSON name, its table label, the paper's row
+/// to print after it (if any), the mission and its 2400 s equilibrium check.
+struct MissionFlight {
+    case: String,
+    label: String,
+    paper: Option<&'static mission::PaperRow>,
+    flight: airship_cosim::Flight,
+    equilibrium: airship_cosim::Equilibrium,
 }
 
 /// `error: ...` with each cause that the message does not already contain (several errors

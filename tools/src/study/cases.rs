@@ -60,7 +60,7 @@ impl Controller {
 
 /// The packaged system of controller `c` with `sensors` in `ssp_dir`.
 fn system_path(ssp_dir: &Path, c: Controller, sensors: Sensors) -> PathBuf {
-    ssp_dir.join(format!("{}{}.ssp", c.system_stem(), sensors.suffix()))
+    ssp_dir.join(format!("{}.ssp", sensors.named(c.system_stem())))
 }
 
 /// The seed of a randomly drawn case: a ChaCha8 generator seeded with `seed` on `stream`.

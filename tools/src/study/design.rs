@@ -39,10 +39,8 @@ use super::Context;
 use airship_cosim::metrics::{MAX_ALTITUDE_ERROR_M, MAX_PITCH_RMS_DEG};
 use airship_cosim::stats::Welford;
 use crate::plot::{Chart, Shape, Sheet, Stroke, CYCLE, GREEN, GREY, ORANGE, RED};
-use fmu_airship::atmosphere::isa;
-use fmu_controller::ballast_plan::{BallastPlan, Feasibility, TankLayout};
+use fmu_controller::ballast_plan::{isa_air_data, BallastPlan, Feasibility, TankLayout};
 use fmu_controller::design::DesignData;
-use fmu_controller::estimation::mass::AirData;
 use fmu_controller::gains;
 use fmu_sbs::params::tank_parameter_names;
 use fmu_sbs::tanks::TankId;
@@ -63,6 +61,30 @@ const CONTOURS: [f64; 5] = [0.5, 1.0, 1.5, 2.0, 3.0];
 /// Every feasible design from this Pi_HPC on must pass (issue 16; its claim text says 1.3).
 const AUTHORITY_PI_HPC: f64 = 1.3;
 
+/// A design's class by its ballast plan (`Feasibility` without its numbers).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Class {
+    Feasible,
+    ExceedsCapacity,
+    TrimUnreachable,
+}
+
+impl serde::Serialize for Class {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.name())
+    }
+}
+
+impl Class {
+    fn name(self) -> &'static str {
+        match self {
+            Class::Feasible => "feasible",
+            Class::ExceedsCapacity => "exceeds capacity",
+            Class::TrimUnreachable => "trim unreachable",
+        }
+    }
+}
+
 #[derive(Clone, serde::Serialize)]
 struct Point {
     q_max_m3_s: f64,
@@ -71,8 +93,8 @@ struct Point {
     /// rho_w V_tanks / M_cargo.
     capacity_ratio: f64,
     pi_hpc: f64,
-    /// `feasible`, `exceeds capacity` or `trim unreachable` (the ballast plan's).
-    feasibility: &'static str,
+    /// The ballast plan's class of the design.
+    feasibility: Class,
     /// The plan's numbers for an infeasible design, the failed criteria for a failed flight.
     reason: String,
     /// The ballast plan's water [front, middle, rear] at the hover and at the end (kg).
@@ -146,12 +168,7 @@ impl Ship {
 
     /// The controller's plan for this ship's transfer at the hover of the ISA day.
     fn plan(&self) -> BallastPlan {
-        let air = isa(gains::HOVER_ALTITUDE_M);
-        let hover = AirData {
-            static_pressure_pa: air.pressure_pa,
-            outside_air_temperature_k: air.temperature_k,
-            lifting_gas_temperature_k: air.temperature_k,
-        };
+        let hover = isa_air_data(gains::HOVER_ALTITUDE_M);
         let climb_m = gains::CLIMB_ALTITUDE_M - gains::HOVER_ALTITUDE_M;
         BallastPlan::new(&self.design, &self.tanks, &hover, climb_m, gains::CLIMB_PITCH_RAD)
     }
@@ -174,15 +191,15 @@ impl Ship {
     }
 }
 
-/// The feasibility's name and, for an infeasible plan, its numbers.
-fn classify(plan: &BallastPlan) -> (&'static str, String) {
+/// The plan's class and, for an infeasible plan, its numbers.
+fn classify(plan: &BallastPlan) -> (Class, String) {
     match plan.feasibility {
-        Feasibility::Feasible => ("feasible", String::new()),
+        Feasibility::Feasible => (Class::Feasible, String::new()),
         Feasibility::ExceedsCapacity { water_kg, capacity_kg } => {
-            ("exceeds capacity", format!("the hover needs {water_kg:.0} kg of water, the tanks hold {capacity_kg:.0} kg"))
+            (Class::ExceedsCapacity, format!("the hover needs {water_kg:.0} kg of water, the tanks hold {capacity_kg:.0} kg"))
         }
         Feasibility::TrimUnreachable { side_water_kg, front_drain_kg, rear_drain_kg } => (
-            "trim unreachable",
+            Class::TrimUnreachable,
             format!(
                 "the middle tank takes {:.0} kg and the sides {side_water_kg:.0} kg; the climb to 167 m at 12 deg must drain \
                  {front_drain_kg:.0} kg front and {rear_drain_kg:.0} kg rear, the plan ends at [{:.0}, {:.0}] kg",
@@ -229,7 +246,7 @@ pub fn run(ctx: &Context) -> Result<Summary> {
             let plan = designed.plan();
             let (feasibility, reason) = classify(&plan);
             for &q in &flows_m3_s() {
-                if feasibility == "feasible" {
+                if feasibility == Class::Feasible {
                     let mut parameters = designed.parameters();
                     parameters.extend([
                         cases::parameter("sbs.pump_rated_flow", q),
@@ -265,7 +282,7 @@ pub fn run(ctx: &Context) -> Result<Summary> {
         let max_rate_m3_s2 = (1..q.len()).map(|k| ((q[k] - q[k - 1]) / (c.time_s[k] - c.time_s[k - 1])).abs()).fold(0.0, f64::max);
         Ok((Outcome::of(systems, &ctx.dir, case, &f), cases::peak_abs(&f, "sbs.line_force_z"), rho_w * inertance_m * max_rate_m3_s2))
     })?;
-    for (p, (o, peak, suction)) in points.iter_mut().filter(|p| p.feasibility == "feasible").zip(&results) {
+    for (p, (o, peak, suction)) in points.iter_mut().filter(|p| p.feasibility == Class::Feasible).zip(&results) {
         let a = &o.acceptance;
         p.pass = Some(a.pass);
         p.reason = a.failures.join("; ");
@@ -469,7 +486,7 @@ fn grid_table(points: &[Point]) -> String {
                 let verdict = match (p.pass, p.feasibility) {
                     (Some(true), _) => "pass",
                     (Some(false), _) => "FAIL",
-                    (None, "exceeds capacity") => "cap",
+                    (None, Class::ExceedsCapacity) => "cap",
                     (None, _) => "trim",
                 };
                 table.push_str(&format!(" {verdict} {:.2} |", p.pi_hpc));
@@ -554,7 +571,7 @@ fn write_designs_csv(path: &std::path::Path, points: &[Point]) -> Result<()> {
             p.capacity_scale.to_string(),
             p.capacity_ratio.to_string(),
             p.pi_hpc.to_string(),
-            p.feasibility.to_owned(),
+            p.feasibility.name().to_owned(),
             p.flown().to_string(),
             pass,
             p.reason.clone(),
@@ -598,8 +615,8 @@ fn figure_17(points: &[Point], boundaries: &[Boundary], rho_tau: f64) -> Sheet {
     let capacity = capacity
         .markers("pass", pick(&|p| p.passed(), &at_map), GREEN, Shape::Circle)
         .markers("fail", pick(&|p| p.pass == Some(false), &at_map), RED, Shape::Cross)
-        .markers("exceeds capacity (not flown)", pick(&|p| p.feasibility == "exceeds capacity", &at_map), RED, Shape::OpenCircle)
-        .markers("trim unreachable (not flown)", pick(&|p| p.feasibility == "trim unreachable", &at_map), ORANGE, Shape::OpenCircle);
+        .markers("exceeds capacity (not flown)", pick(&|p| p.feasibility == Class::ExceedsCapacity, &at_map), RED, Shape::OpenCircle)
+        .markers("trim unreachable (not flown)", pick(&|p| p.feasibility == Class::TrimUnreachable, &at_map), ORANGE, Shape::OpenCircle);
     let margin = (0.05 * (q_hi - q_lo), 0.06 * (m_hi - m_lo));
     let mut map = Chart::new("(b) capacity scale 1: pass/fail with Pi_HPC contours", "maximum ballast flow Q_max [L/s]", "cargo mass M_cargo [kg]")
         .x_range(q_lo - margin.0, q_hi + margin.0)
@@ -682,7 +699,7 @@ mod tests {
             capacity_scale: 1.0,
             capacity_ratio: 1.0,
             pi_hpc,
-            feasibility: "feasible",
+            feasibility: Class::Feasible,
             reason: String::new(),
             plan_hover_kg: [0.0; 3],
             plan_end_kg: [0.0; 3],
@@ -708,7 +725,7 @@ mod tests {
     #[test]
     fn rows_group_the_flown_designs_of_one_cargo_and_capacity() {
         let mut points = vec![point(1.0, Some(true)), point(2.0, Some(false)), point(1.0, None)];
-        points[2].feasibility = "trim unreachable";
+        points[2].feasibility = Class::TrimUnreachable;
         let mut other = point(3.0, Some(true));
         other.capacity_scale = 1.5;
         points.push(other);
