@@ -21,7 +21,7 @@ mod work;
 pub mod export;
 
 pub use context::Context;
-pub use work::{internal_steps, StepWork, MAX_INTERNAL_STEPS_PER_DO_STEP};
+pub use work::{internal_steps, StepWork, MAX_INTERNAL_STEPS_PER_DO_STEP, STEP_ROUNDING};
 pub use fmi2_export_derive::Fmi2Model;
 pub use model_description::model_description_xml;
 pub use variables::{BaseType, Causality, Initial, Start, Variability, VariableInfo, Variables};

@@ -28,6 +28,7 @@
 //! loop's fastest time constant. With the paper's gains and an in-range command the state
 //! stays on the mode x = I and never leaves the linear region, so the exact step is the rule.
 
+use fmi2_export::STEP_ROUNDING;
 use serde::{Deserialize, Serialize};
 
 /// Proportional and integral gains of a local loop (dimensionless; time normalised by T_s).
@@ -47,11 +48,11 @@ pub const MECHANISM_LAG_RATIO: f64 = 2.0;
 /// of the loop (the relative error per substep is then about 1e-12).
 const FALLBACK_STEP_FRACTION: f64 = 0.01;
 
-/// A cached step length is reused for step lengths within this relative difference (the
-/// importers' t_{k+1} - t_k scatter by about 1e-11 around the nominal step at t ~ 1000 s).
-/// The servo then advances by up to 1e-9 of a step more or less: a clock error of at most
-/// 1.2 us over the 1201 s mission (scatter averages out), against time constants of 0.1 s.
-const STEP_LENGTH_TOLERANCE: f64 = 1e-9;
+/// A cached step length is reused for step lengths within the importers' rounding of
+/// t_{k+1} - t_k ([`STEP_ROUNDING`]). The servo then advances by up to 1e-9 of a step more
+/// or less: a clock error of at most 1.2 us over the 1201 s mission (scatter averages out),
+/// against time constants of 0.1 s.
+const STEP_LENGTH_TOLERANCE: f64 = STEP_ROUNDING;
 
 type Matrix = [[f64; 2]; 2];
 

@@ -76,16 +76,13 @@ class System:
         fails raises ``MasterError`` with the rows up to the failure in ``error.partial``."""
         overrides = [_override(name, value) for name, value in (parameters or {}).items()]
         try:
-            names, kinds, time, values, failure = self._system.run(
+            names, kinds, records, failure = self._system.run(
                 overrides, stop_time, float(record_interval), None if outputs is None else list(outputs))
         except (_native.MasterError, _native.SspError) as error:
             raise _translated(error) from None
-        times = np.frombuffer(time, dtype=np.float64)
-        columns = np.frombuffer(values, dtype=np.float64).reshape(len(names), len(times))
-        result = np.empty(len(times), dtype=[("time", np.float64)] + [(n, _DTYPE[k]) for n, k in zip(names, kinds)])
-        result["time"] = times
-        for name, column in zip(names, columns):
-            result[name] = column
+        # The records are written in Rust in this dtype's packed layout; the array is a
+        # (writable) view of them, no value is copied again.
+        result = np.frombuffer(records, dtype=[("time", np.float64)] + [(n, _DTYPE[k]) for n, k in zip(names, kinds)])
         if failure is not None:
             error = MasterError(failure)
             error.partial = result

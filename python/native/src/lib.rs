@@ -12,11 +12,15 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 use airship_cosim::master::MasterError as RustMasterError;
+use airship_cosim::master::Kind;
 use airship_cosim::{dispersion, Columns, Options, Simulation};
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
-use pyo3::types::PyBytes;
+use pyo3::types::PyByteArray;
+
+mod records;
+use records::Records;
 
 create_exception!(_native, MasterError, PyException, "A run that could not be set up, or a component that failed.");
 create_exception!(_native, SspError, PyException, "A system description (.ssp, .ssd, .ssv) that cannot be read or does not fit its FMUs.");
@@ -38,10 +42,6 @@ fn guarded<T>(f: impl FnOnce() -> Result<T, RustMasterError>) -> Result<T, RustM
             .unwrap_or_else(|| "(no message)".to_owned());
         Err(RustMasterError::Plan(format!("internal error, please report: the library panicked: {what}")))
     })
-}
-
-fn to_bytes(values: &[f64]) -> Vec<u8> {
-    values.iter().flat_map(|v| v.to_ne_bytes()).collect()
 }
 
 fn from_bytes(what: &str, bytes: &[u8]) -> PyResult<Vec<f64>> {
@@ -67,10 +67,10 @@ impl System {
     }
 }
 
-/// What a run recorded: column names, their kinds ("Real", "Integer", "Boolean"), the times
-/// and the values (float64, column after column, native byte order), and why the run stopped
-/// early if a component failed (the rows up to then are kept).
-type Recorded<'py> = (Vec<String>, Vec<&'static str>, Bound<'py, PyBytes>, Bound<'py, PyBytes>, Option<String>);
+/// What a run recorded: column names, their kinds ("Real", "Integer", "Boolean"), the rows
+/// as the records of the structured array (see [`records`]) and why the run stopped early if
+/// a component failed (the rows up to then are kept).
+type Recorded<'py> = (Vec<String>, Vec<&'static str>, Bound<'py, PyByteArray>, Option<String>);
 
 #[pymethods]
 impl System {
@@ -106,29 +106,22 @@ impl System {
     ) -> PyResult<Recorded<'py>> {
         let options = Options { stop_time, record_interval, outputs, parameters };
         let simulation = self.simulation()?;
-        let (kinds, columns, failure) = py
+        let (records, failure) = py
             .detach(|| {
                 guarded(|| {
                     let plan = simulation.plan(&options)?;
-                    let kinds: Vec<&'static str> = plan.columns.iter().map(|c| c.kind.name()).collect();
-                    let mut columns = Columns::every();
-                    let failure = match simulation.run(&options, &mut columns) {
+                    let mut records = Records::new(plan.columns.iter().map(|c| c.kind).collect(), plan.rows());
+                    let failure = match simulation.run(&options, &mut records) {
                         Ok(_) => None,
                         Err(e @ RustMasterError::Component { .. }) => Some(e.to_string()),
                         Err(e) => return Err(e),
                     };
-                    Ok((kinds, columns, failure))
+                    Ok((records, failure))
                 })
             })
             .map_err(raise)?;
-        let values: Vec<u8> = columns.values.iter().flat_map(|column| to_bytes(column)).collect();
-        Ok((
-            columns.names().to_vec(),
-            kinds,
-            PyBytes::new(py, &to_bytes(&columns.time_s)),
-            PyBytes::new(py, &values),
-            failure,
-        ))
+        let kinds = records.kinds().map(Kind::name).collect();
+        Ok((records.names.clone(), kinds, PyByteArray::new(py, &records.bytes), failure))
     }
 
     /// The value the nominal run gives a Real or Integer parameter `component.variable`.
