@@ -164,40 +164,44 @@ fn phase_changes(columns: &Columns) -> Vec<(i32, f64)> {
 }
 
 /// The mission figure of each flight (label, flight): altitude, vertical speed, pitch, pitch
-/// rate, tank volumes, pump and valves, total mass; the targets and phase changes drawn.
+/// rate, total mass, pump speed and flow of every flight; the tank volumes and drain openings
+/// of the first (three lines a flight would crowd them); the targets and phase changes drawn.
 pub fn mission_figure(flights: &[(&str, &Flight)]) -> Figure {
+    let first = flights.first().map_or("", |(label, _)| *label);
     let mut panels = vec![
         Panel::new("altitude", "time [s]", "altitude [m]").with_target("target 167 m", metrics::TARGET_ALTITUDE_M),
         Panel::new("vertical speed", "time [s]", "dh/dt [m/s]").with_target("descent -0.7 m/s", -0.7),
         Panel::new("pitch", "time [s]", "pitch [deg]").with_target("target 12 deg", metrics::TARGET_PITCH_DEG),
         Panel::new("pitch rate", "time [s]", "q [deg/s]"),
         Panel::new("total mass", "time [s]", "mass [kg]"),
-        Panel::new("tank volumes", "time [s]", "volume [m3]"),
-        Panel::new("pump", "time [s]", "speed [rpm] / flow [L/s]"),
-        Panel::new("drain valves", "time [s]", "opening [-]"),
+        Panel::new(format!("tank volumes, {first}"), "time [s]", "volume [m3]"),
+        Panel::new("pump speed", "time [s]", "speed [rpm]"),
+        Panel::new("pump flow", "time [s]", "flow [L/s]"),
+        Panel::new(format!("drain valves, {first}"), "time [s]", "opening [-]"),
     ];
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
-    for (label, flight) in flights {
+    for (k, (label, flight)) in flights.iter().enumerate() {
         let c = &flight.columns;
-        let named = |what: &str| if flights.len() > 1 { format!("{label} {what}") } else { what.to_owned() };
         panels[0].series.push(series(c, "airship.altitude", label, 1.0));
         panels[1].series.push(series(c, "airship.vertical_speed", label, 1.0));
         panels[2].series.push(series(c, "airship.pitch", label, 1f64.to_degrees()));
         panels[3].series.push(series(c, "airship.q", label, 1f64.to_degrees()));
         panels[4].series.push(series(c, "airship.total_mass", label, 1.0));
-        for tank in ["front", "middle", "rear"] {
-            panels[5].series.push(series(c, &format!("sbs.volume_{tank}"), &named(tank), 1.0));
-            panels[7].series.push(series(c, &format!("sbs.valve_{tank}"), &named(tank), 1.0));
+        panels[6].series.push(series(c, "sbs.pump_speed", label, rpm));
+        panels[7].series.push(series(c, "sbs.pump_flow", label, 1e3));
+        if k == 0 {
+            for tank in ["front", "middle", "rear"] {
+                panels[5].series.push(series(c, &format!("sbs.volume_{tank}"), tank, 1.0));
+                panels[8].series.push(series(c, &format!("sbs.valve_{tank}"), tank, 1.0));
+            }
         }
-        panels[6].series.push(series(c, "sbs.pump_speed", &named("speed [rpm]"), rpm));
-        panels[6].series.push(series(c, "sbs.pump_flow", &named("flow [L/s]"), 1e3));
     }
     if let Some((_, first)) = flights.first() {
         for (phase, t) in phase_changes(&first.columns) {
             panels = panels.into_iter().map(|p| p.with_x_marker(format!("phase {phase}"), t)).collect();
         }
     }
-    Figure::new(panels, 2)
+    Figure::new(panels, 3)
 }
 
 /// Write `mission.png` and `mission.svg` into `dir`.
