@@ -19,7 +19,8 @@
 //! 7. The native engine from Python (our master in-process, `airship_cosim._native`) against
 //!    `tools run` and against the fmpy engine of section 2.
 //! 8. The dispersion study on Dask (`python -m airship_cosim study`'s code) with 1 and 2 local
-//!    worker processes, in cases per second, against the rayon pools of section 4.
+//!    worker processes, in cases per second, against rayon pools of 1 and 2 threads flying the
+//!    same cases, measured just before it (the machine's speed drifts over a bench run).
 //!
 //! Timings are the fastest of `--repeats` runs (wall clock, with the thread's CPU time beside
 //! it); the load average is printed with them, since other work on the cores slows every
@@ -35,7 +36,8 @@ use serde_json::Value;
 
 use airship_cosim::fmi::{BaseType, Fmu, Logging};
 use airship_cosim::master::{Options, Recorder, Simulation};
-use crate::mission;
+use airship_cosim::{dispersion, ACCEPTANCE_COLUMNS};
+use crate::{mission, study};
 
 mod baselines;
 mod instructions;
@@ -66,10 +68,11 @@ pub struct BenchArgs {
     /// Cases of the dispersion study whose peak memory is measured (0: leave it out).
     #[arg(long, default_value_t = 2000)]
     study_runs: usize,
-    /// Dispersion cases per LocalCluster size in the Dask measurement (0: leave it out).
-    /// (200: at 32 the LocalCluster's start and first chunks dominate, 2 workers gave 1.43 x
-    /// of 1; at 200 they gave 2.03 x.)
-    #[arg(long, default_value_t = 200)]
+    /// Dispersion cases per LocalCluster size in the Dask measurement, flown also by rayon pools
+    /// of 1 and 2 threads to compare with, each `--repeats` times (0: leave it out). (At 32
+    /// the LocalCluster's start and first chunks dominated, 2 workers gave 1.43 x of 1; at 100
+    /// and 200, 1.8-2.0 x.)
+    #[arg(long, default_value_t = 100)]
     dask_cases: usize,
     /// Leave out the Python peers (fmpy, libcosimpy, the native engine, Dask).
     #[arg(long)]
@@ -228,24 +231,21 @@ with System(ssp) as system:
 print(json.dumps({"whole": whole, "run": run, "altitude": float(rows["airship.altitude"][-1])}))
 "#;
 
-/// The dispersion study on Dask (`airship_cosim.study`) on LocalClusters of 1 and 2 worker
+/// The dispersion study on Dask (`airship_cosim.study`) on a LocalCluster of `workers` worker
 /// processes: cases per second once every worker has flown a warm-up case.
 const DASK_SCRIPT: &str = r#"
 import json, os, sys, tempfile
 from distributed import Client, LocalCluster
 from airship_cosim import study
-ssp, cases = sys.argv[1], int(sys.argv[2])
-rates = {}
+ssp, cases, workers = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
 with tempfile.TemporaryDirectory(prefix="airship-cosim-bench-") as scratch:
-    for workers in (1, 2):
-        with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-                Client(cluster) as client:
-            study.dispersion(ssp, workers, os.path.join(scratch, "warm.parquet"), first=cases, chunk=1, client=client,
-                             progress=False)
-            done = study.dispersion(ssp, cases, os.path.join(scratch, "cases.parquet"), chunk=max(1, cases // (2 * workers)),
-                                    client=client, progress=False)
-            rates[str(workers)] = done.cases_per_s
-print(json.dumps(rates))
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        study.dispersion(ssp, workers, os.path.join(scratch, "warm.parquet"), first=cases, chunk=1, client=client,
+                         progress=False)
+        done = study.dispersion(ssp, cases, os.path.join(scratch, "cases.parquet"), chunk=max(1, cases // (2 * workers)),
+                                client=client, progress=False)
+print(json.dumps({"rate": done.cases_per_s}))
 "#;
 
 /// libcosimpy on the same .ssp: loading timed apart from stepping; once without observers
@@ -501,7 +501,6 @@ pub fn run(args: &BenchArgs) -> Result<()> {
         println!("   {threads} thread(s): {rate:.2} missions/s, {cpu:.3} s CPU per mission, {cores:.2} cores busy");
     }
     let scaling = best[1].0 / best[0].0;
-    let rayon_rates = (best[0].0, best[1].0);
     println!("   2 threads / 1 thread = {scaling:.2} in missions per second");
     verdicts.push(Verdict {
         what: "missions/s, 2 threads / 1 thread".into(),
@@ -549,7 +548,7 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     }
 
     if !args.no_python {
-        verdicts.extend(python_engines(&exe, args, &path("tools_run.csv"), fmpy_per_mission, rayon_rates)?);
+        verdicts.extend(python_engines(&exe, args, &path("tools_run.csv"), fmpy_per_mission)?);
     }
 
     println!("\n| measurement | measured | target | met |\n|---|---|---|---|");
@@ -565,16 +564,34 @@ pub fn run(args: &BenchArgs) -> Result<()> {
     Ok(())
 }
 
+/// Cases per second of the as-drawn dispersion cases `0..cases` of the default seed on a rayon
+/// pool of `threads`: the Dask study's cases, recorded (acceptance columns and the static
+/// heaviness at the study's interval) and judged as it does, through the library.
+fn dispersion_cases_per_s(ssp: &Path, cases: usize, threads: usize) -> Result<f64> {
+    let simulation = Simulation::open(ssp, &[])?;
+    let nominal = dispersion::nominal(&simulation)?;
+    let mut outputs: Vec<String> = ACCEPTANCE_COLUMNS.iter().map(|c| c.to_string()).collect();
+    outputs.push(study::HEAVINESS.to_owned());
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+    let start = Instant::now();
+    pool.install(|| {
+        (0..cases as u64).into_par_iter().try_for_each(|k| {
+            let options = Options {
+                stop_time: None,
+                record_interval: study::RECORD_INTERVAL_S,
+                outputs: Some(outputs.clone()),
+                parameters: dispersion::parameters(k, dispersion::DEFAULT_SEED, &nominal),
+            };
+            airship_cosim::fly(&simulation, &options, &[study::HEAVINESS], None).map(drop)
+        })
+    })?;
+    Ok(cases as f64 / start.elapsed().as_secs_f64())
+}
+
 /// 7. The native engine from Python against `tools run` (the whole process, CSV written) and
-/// the fmpy engine; 8. the dispersion study on Dask with 1 and 2 local workers against the
-/// rayon pools of section 4 (`rayon_rates`: missions/s on 1 and 2 threads).
-fn python_engines(
-    exe: &Path,
-    args: &BenchArgs,
-    csv: &str,
-    fmpy_per_mission: Option<f64>,
-    rayon_rates: (f64, f64),
-) -> Result<Vec<Verdict>> {
+/// the fmpy engine; 8. the dispersion study on Dask with 1 and 2 local workers against rayon
+/// pools of 1 and 2 threads on the same cases.
+fn python_engines(exe: &Path, args: &BenchArgs, csv: &str, fmpy_per_mission: Option<f64>) -> Result<Vec<Verdict>> {
     let mut verdicts = Vec::new();
     let repeats = args.repeats.max(1);
     let tools_run = fastest(repeats, || {
@@ -613,17 +630,29 @@ fn python_engines(
         });
     }
     if args.dask_cases > 0 {
-        let rates = python_json(&args.python, DASK_SCRIPT, &[args.ssp.display().to_string(), args.dask_cases.to_string()])?;
-        let (one, two) = (number(&rates, "1")?, number(&rates, "2")?);
+        // Each Dask rate beside rayon's on the same cases, alternating, the fastest of the
+        // repeats: the machine's speed drifts by 10-25 % over minutes, more than the overheads
+        // measured here.
+        let cases = args.dask_cases;
+        let dask = |workers: usize| -> Result<f64> {
+            let rate = python_json(&args.python, DASK_SCRIPT, &[args.ssp.display().to_string(), cases.to_string(), workers.to_string()])?;
+            number(&rate, "rate")
+        };
+        let [mut rayon_1, mut one, mut rayon_2, mut two] = [0.0f64; 4];
+        for _ in 0..repeats {
+            rayon_1 = rayon_1.max(dispersion_cases_per_s(&args.ssp, cases, 1)?);
+            one = one.max(dask(1)?);
+            rayon_2 = rayon_2.max(dispersion_cases_per_s(&args.ssp, cases, 2)?);
+            two = two.max(dask(2)?);
+        }
         println!(
-            "\n8. dispersion on Dask, {} cases (load average {}): 1 worker {one:.2} cases/s, 2 workers {two:.2} cases/s \
-             (2 / 1 = {:.2}); rayon 1 thread {:.2}, 2 threads {:.2} missions/s (Dask 2 / rayon 2 = {:.2})",
-            args.dask_cases,
+            "\n8. dispersion, {cases} cases, fastest of {repeats} alternating runs (load average {}): Dask 1 worker {one:.2} cases/s, \
+             2 workers {two:.2} cases/s (2 / 1 = {:.2}); rayon on the same cases 1 thread {rayon_1:.2}, 2 threads {rayon_2:.2} \
+             cases/s (Dask 1 / rayon 1 = {:.2}, Dask 2 / rayon 2 = {:.2})",
             load_average(),
             two / one,
-            rayon_rates.0,
-            rayon_rates.1,
-            two / rayon_rates.1
+            one / rayon_1,
+            two / rayon_2
         );
         verdicts.push(Verdict {
             what: "Dask, 2 workers / 1 worker, cases/s".into(),
@@ -633,9 +662,9 @@ fn python_engines(
         });
         verdicts.push(Verdict {
             what: "Dask 2 workers / rayon 2 threads".into(),
-            measured: format!("{:.2} ({two:.2} cases/s vs {:.2} missions/s)", two / rayon_rates.1, rayon_rates.1),
+            measured: format!("{:.2} ({two:.2} vs {rayon_2:.2} cases/s)", two / rayon_2),
             target: ">= 0.9",
-            met: Some(two / rayon_rates.1 >= 0.9),
+            met: Some(two / rayon_2 >= 0.9),
         });
     }
     Ok(verdicts)

@@ -24,7 +24,9 @@ use anyhow::{Context as _, Result};
 use clap::ValueEnum;
 
 use crate::bundle::Sensors;
+pub(crate) use cases::RECORD_INTERVAL_S;
 use cases::Systems;
+pub(crate) use dispersion::HEAVINESS;
 use report::{FigureRef, Summary};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

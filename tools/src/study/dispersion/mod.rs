@@ -74,7 +74,7 @@ const DRAWN_EVERY: usize = 5;
 /// Bins of the structural-mass factor over [1 - HALF_WIDTH, 1 + HALF_WIDTH] for the pass rate.
 const MASS_BINS: usize = 10;
 /// Kept beyond the acceptance columns: its first sample is the start's static heaviness.
-const HEAVINESS: &str = "airship.static_heaviness";
+pub(crate) const HEAVINESS: &str = "airship.static_heaviness";
 
 /// Case `k` as drawn: the nominal values of [`DISPERSED`] times its factors.
 pub fn case(k: usize, seed: u64, nominal: &[f64; 3]) -> Case {
