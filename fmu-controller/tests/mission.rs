@@ -208,9 +208,6 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
         let vr = slaves[index("sensors")].reference(name);
         slaves[index("sensors")].set(vr, *value);
     }
-    for (slave, ctx) in slaves.iter_mut().zip(&contexts) {
-        slave.init(ctx);
-    }
     let connections: Vec<Connection> = tags(&ssd, "ssd:Connection")
         .into_iter()
         .map(|tag| {
@@ -229,6 +226,23 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
         "only {} connections parsed",
         connections.len()
     );
+    // Initialization as the master's: one propagation pass per component, each slave
+    // (re)initialized from the inputs it has then (the export layer initializes at the first
+    // get in initialization mode, and again after an input is set), then once more. So the
+    // sensors take their first sample of the plant's initial state, not of their inputs'
+    // start values.
+    for _ in 0..names.len() {
+        for (slave, ctx) in slaves.iter_mut().zip(&contexts) {
+            slave.init(ctx);
+        }
+        let values: Vec<Value> = connections.iter().map(|c| slaves[c.from].get(c.output)).collect();
+        for (c, value) in connections.iter().zip(values) {
+            slaves[c.to].set(c.input, value);
+        }
+    }
+    for (slave, ctx) in slaves.iter_mut().zip(&contexts) {
+        slave.init(ctx);
+    }
 
     let r = |i: usize, n: &str| (i, slaves[i].reference(n));
     let logged = [
@@ -313,7 +327,7 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
 /// The ballast plan is made on entering BALANCE, finds the nominal transfer feasible, and the
 /// mission ends within 5 kg of the water it planned for 167 m (the plan is static: the climb's
 /// glide still holds the ship about 1 kg up at 1201 s, and the air data it planned with are
-/// the hover's readings: on measurements their biases put the plan 2.4 kg low on seed 1).
+/// the hover's readings: on measurements their biases put the plan 2.0 kg low on seed 1).
 /// Returns the plan's end water and the final ballast.
 fn assert_plan_held(variant: &str, log: &[Row]) -> (f64, f64) {
     for r in log {
