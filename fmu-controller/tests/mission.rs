@@ -156,6 +156,18 @@ fn ssp_dir() -> PathBuf {
 /// The sensors of the ideal-information configuration (ssp/ideal/sensors.ssv).
 const IDEAL_SENSORS: [(&str, Value); 1] = [("ideal", Value::Boolean(true))];
 
+/// Copies every connection whose two ends are `due` (at a step boundary: the master's rule,
+/// libcosim's; between the controller's samples the plant holds its last commands), all
+/// outputs read before any input is set (Jacobi).
+fn transfer(slaves: &mut [Box<dyn Slave>], connections: &[Connection], due: &[bool]) {
+    let values: Vec<Value> = connections.iter().map(|c| slaves[c.from].get(c.output)).collect();
+    for (c, value) in connections.iter().zip(values) {
+        if due[c.to] && due[c.from] {
+            slaves[c.to].set(c.input, value);
+        }
+    }
+}
+
 /// Flies the mission with `controller` and the sensors' parameters of the .ssv replaced by
 /// `sensors` (name, value).
 fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
@@ -235,10 +247,7 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
         for (slave, ctx) in slaves.iter_mut().zip(&contexts) {
             slave.init(ctx);
         }
-        let values: Vec<Value> = connections.iter().map(|c| slaves[c.from].get(c.output)).collect();
-        for (c, value) in connections.iter().zip(values) {
-            slaves[c.to].set(c.input, value);
-        }
+        transfer(&mut slaves, &connections, &[true; 4]);
     }
     for (slave, ctx) in slaves.iter_mut().zip(&contexts) {
         slave.init(ctx);
@@ -299,17 +308,7 @@ fn fly_with(controller: Box<dyn Slave>, sensors: &[(&str, Value)]) -> Vec<Row> {
             break;
         }
         let due = [true, true, true, k % CONTROLLER_STEPS_PER_SAMPLE == 0];
-        let values: Vec<Value> = connections
-            .iter()
-            .map(|c| slaves[c.from].get(c.output))
-            .collect();
-        // a connection transfers when both its ends are at a step boundary (the master's rule,
-        // libcosim's): between the controller's samples the plant holds its last commands
-        for (c, value) in connections.iter().zip(values) {
-            if due[c.to] && due[c.from] {
-                slaves[c.to].set(c.input, value);
-            }
-        }
+        transfer(&mut slaves, &connections, &due);
         for i in (0..names.len()).filter(|&i| due[i]) {
             let step = if i == CONTROLLER {
                 BASE_STEP_S * CONTROLLER_STEPS_PER_SAMPLE as f64

@@ -180,7 +180,7 @@ pub fn mission_figure(flights: &[(&str, &Flight)]) -> Figure {
         Panel::new(format!("drain valves, {first}"), "time [s]", "opening [-]"),
     ];
     let rpm = 60.0 / (2.0 * std::f64::consts::PI);
-    for (k, (label, flight)) in flights.iter().enumerate() {
+    for (label, flight) in flights {
         let c = &flight.columns;
         panels[0].series.push(series(c, "airship.altitude", label, 1.0));
         panels[1].series.push(series(c, "airship.vertical_speed", label, 1.0));
@@ -189,14 +189,12 @@ pub fn mission_figure(flights: &[(&str, &Flight)]) -> Figure {
         panels[4].series.push(series(c, "airship.total_mass", label, 1.0));
         panels[6].series.push(series(c, "sbs.pump_speed", label, rpm));
         panels[7].series.push(series(c, "sbs.pump_flow", label, 1e3));
-        if k == 0 {
-            for tank in ["front", "middle", "rear"] {
-                panels[5].series.push(series(c, &format!("sbs.volume_{tank}"), tank, 1.0));
-                panels[8].series.push(series(c, &format!("sbs.valve_{tank}"), tank, 1.0));
-            }
-        }
     }
     if let Some((_, first)) = flights.first() {
+        for tank in ["front", "middle", "rear"] {
+            panels[5].series.push(series(&first.columns, &format!("sbs.volume_{tank}"), tank, 1.0));
+            panels[8].series.push(series(&first.columns, &format!("sbs.valve_{tank}"), tank, 1.0));
+        }
         for (phase, t) in phase_changes(&first.columns) {
             panels = panels.into_iter().map(|p| p.with_x_marker(format!("phase {phase}"), t)).collect();
         }

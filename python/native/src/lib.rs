@@ -121,7 +121,7 @@ impl System {
             })
             .map_err(raise)?;
         let kinds = records.kinds().map(Kind::name).collect();
-        Ok((records.names.clone(), kinds, PyByteArray::new(py, &records.bytes), failure))
+        Ok((records.names, kinds, PyByteArray::new(py, &records.bytes), failure))
     }
 
     /// The value the nominal run gives a Real or Integer parameter `component.variable`.
